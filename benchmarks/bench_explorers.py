@@ -26,7 +26,7 @@ from timing import median_seconds, report  # benchmarks/timing.py, beside this s
 from chassis_lib.studies.centramatic import savings_sweep, wheel_end_comparison
 from chassis_lib.studies.stefanow2025 import torque_bias_curves
 from chassis_lib.units import to_si
-from chassis_lib.vehicles.quarter_truck import load_truck
+from chassis_lib.vehicles.quarter_truck import load_quarter_truck
 from chassis_lib.viz.centramatic import plot_wheel_end_comparison
 from chassis_lib.viz.explorer import BlitRenderer
 from chassis_lib.viz.stefanow2025 import plot_torque_bias_curves
@@ -89,7 +89,7 @@ def main() -> None:
         cuts,
     )
 
-    truck = load_truck()
+    truck = load_quarter_truck()
 
     def runs(oz: float):
         return wheel_end_comparison(

@@ -17,14 +17,14 @@ import time
 from timing import median_seconds, report  # benchmarks/timing.py, beside this script
 
 from chassis_lib.vehicles.quarter_truck import (
-    load_truck,
+    load_quarter_truck,
     savings,
     simulate,
     static_work,
     truck_work,
 )
 
-TRUCK = load_truck()
+TRUCK = load_quarter_truck()
 RUN = {"speed": TRUCK.speed, "duration": TRUCK.duration, "balancer": False}
 TARGET = 3.0  # s per 2-h axle run
 

@@ -1,4 +1,4 @@
-"""Import paths of modules that moved, kept working for one release with a warning.
+"""Old import paths and old names, kept working for one release with a warning.
 
 The studies and the figures left the model layer (issue 15): the sweeps, tables and
 comparisons the notebooks call are in :mod:`chassis_lib.studies`, the plots and
@@ -10,6 +10,12 @@ The old files are gone (so that git follows each move); :class:`MovedModuleFinde
 on ``sys.meta_path`` when :mod:`chassis_lib` is imported, makes each old module on demand
 from :data:`MOVED`. Remove an entry, and this module with the last one, in the release
 after.
+
+Names that were renamed within their module (one name for one thing, issue 15: two
+``load_truck``, two ``load_damper``, two ``magic_formula``, ``load_tire`` beside
+``load_tyre``, ...) are in :data:`RENAMED`; such a module ends with
+``__getattr__ = renamed_attribute(__name__)``, so that the old name gives a
+:class:`DeprecationWarning` naming the new one and returns the same object.
 """
 
 from __future__ import annotations
@@ -21,7 +27,7 @@ import sys
 import types
 import warnings
 
-__all__ = ["MOVED", "MovedModuleFinder", "install", "new_path"]
+__all__ = ["MOVED", "RENAMED", "MovedModuleFinder", "install", "new_path", "renamed_attribute"]
 
 _TUM2016 = "chassis_lib.studies.tum2016"
 _TUM2016_VIZ = "chassis_lib.viz.tum2016"
@@ -142,6 +148,54 @@ MOVED: dict[str, dict[str, tuple[str, ...]]] = {
         "chassis_lib.viz.maps": ("efficiency_map", "lock_area"),
     },
 }
+
+
+#: Module -> {old public name: its new name in the same module}.
+RENAMED: dict[str, dict[str, str]] = {
+    "chassis_lib.losses.tire_losses": {"tire_losses": "tyre_losses"},
+    "chassis_lib.suspension": {
+        # the truck's tabulated damper curve, apart from the Visio.M damper of losses.damper
+        "load_damper": "load_damper_curve",
+        "damper_force": "damper_curve_force",
+        "damper_force_core": "damper_curve_force_core",
+    },
+    "chassis_lib.tire.simple_pacejka": {
+        # the library spells it tyre; the Magic Formula 6.1 has load_tyre and TyreForces
+        "SimplePacejkaTire": "SimplePacejkaTyre",
+        "TIRE_FILE": "TYRE_FILE",
+        "TireForces": "SimplePacejkaForces",
+        "tire_forces": "tyre_forces",
+        "load_tire": "load_simple_pacejka_tyre",
+        # the bare sine-arctan curve, apart from tire.magic_formula.magic_formula (MF 6.1)
+        "magic_formula": "magic_formula_curve",
+        # the numpy form of rolling_radius_core, apart from the MF's compiled core
+        "effective_rolling_radius": "rolling_radius",
+    },
+    "chassis_lib.vehicles.quarter_truck": {
+        # apart from offroad_truck.load_truck (stefanow2025)
+        "load_truck": "load_quarter_truck",
+    },
+}
+
+
+def renamed_attribute(module: str):
+    """The module-level ``__getattr__`` of ``module``: its old names (:data:`RENAMED`)
+    resolve to the new ones, each with a :class:`DeprecationWarning`."""
+    renames = RENAMED[module]
+
+    def __getattr__(name: str):
+        if name not in renames:
+            raise AttributeError(f"module {module!r} has no attribute {name!r}")
+        new = renames[name]
+        warnings.warn(
+            f"{module}.{name} is deprecated and will be removed in the next release: "
+            f"use {module}.{new}",
+            DeprecationWarning,
+            stacklevel=2,
+        )
+        return getattr(sys.modules[module], new)
+
+    return __getattr__
 
 
 def new_path(old_module: str, name: str) -> str:

@@ -4,15 +4,15 @@
   full-load compression of 4 in under the quarter axle load: :func:`spring_rate`.
 * The **damper** is non-linear, ``F = dv bCurve(dv)`` (Section 2.1.2), where ``bCurve`` is a
   tabulated damping coefficient, interpolated linearly inside the table and extrapolated
-  linearly outside +-0.06 m/s (:func:`damper_force`). The report's curve (its Figure 5) is
+  linearly outside +-0.06 m/s (:func:`damper_curve_force`). The report's curve (its Figure 5) is
   not given numerically; the curve in ``data/centramatic/damper.toml`` is **assumed**: the
   coefficient ``b = F/v`` of the MAN Kat1 heavy-truck damper of Project Chrono (BSD-3,
-  ``data/centramatic/MAN_Kat1_shock_table.csv``), see :func:`load_damper`.
+  ``data/centramatic/MAN_Kat1_shock_table.csv``), see :func:`load_damper_curve`.
 * The damping is multiplied by ``(1 - degradation)`` (the study's 30 % damping
   degradation) and by an axle factor (0.7 on the steer axle, Section 2.2).
 
 Sign convention (Chrono's): ``dv > 0`` is extension (rebound), ``dv < 0`` compression
-(bump); ``F > 0`` resists extension. :func:`damper_force_core` is the scalar, compiled
+(bump); ``F > 0`` resists extension. :func:`damper_curve_force_core` is the scalar, compiled
 (numba) form used by the time-stepping kernels.
 """
 
@@ -25,6 +25,7 @@ from pathlib import Path
 import numpy as np
 from numba import njit
 
+from chassis_lib.deprecation import renamed_attribute
 from chassis_lib.params import (
     DataFileError,
     ParameterTable,
@@ -45,11 +46,11 @@ from chassis_lib.validation import (
 __all__ = [
     "DAMPER_FILE",
     "DamperCurve",
-    "damper_force",
-    "damper_force_core",
+    "damper_curve_force",
+    "damper_curve_force_core",
     "damping_coefficient",
     "degressive_damper_force",
-    "load_damper",
+    "load_damper_curve",
     "spring_rate",
 ]
 
@@ -131,8 +132,8 @@ class DamperCurve:
         return damping_coefficient(dv, self)
 
     def force(self, dv, factor: float = 1.0) -> np.ndarray:
-        """Damper force [N], see :func:`damper_force`."""
-        return damper_force(dv, self, factor=factor)
+        """Damper force [N], see :func:`damper_curve_force`."""
+        return damper_curve_force(dv, self, factor=factor)
 
 
 @cache
@@ -140,7 +141,7 @@ def _damper_file() -> dict:
     return read_toml(data_dir() / DAMPER_FILE)
 
 
-def load_damper(path: Path | None = None, *, scale: float | None = None) -> DamperCurve:
+def load_damper_curve(path: Path | None = None, *, scale: float | None = None) -> DamperCurve:
     """Load the (assumed) damper curve from ``data/centramatic/damper.toml`` (or ``path``).
 
     Parameters
@@ -224,7 +225,7 @@ def damping_coefficient_core(dv, velocities, coefficients):
 
 
 @njit(cache=True)
-def damper_force_core(dv, velocities, coefficients, factor):
+def damper_curve_force_core(dv, velocities, coefficients, factor):
     """Scalar damper force ``factor dv bCurve(dv)`` [N] (compiled; no checks)."""
     return factor * dv * damping_coefficient_core(dv, velocities, coefficients)
 
@@ -256,7 +257,7 @@ def damping_coefficient(dv, curve: DamperCurve) -> np.ndarray:
     return np.maximum(out, 0.0)
 
 
-def damper_force(dv, curve: DamperCurve, *, factor: float = 1.0) -> np.ndarray:
+def damper_curve_force(dv, curve: DamperCurve, *, factor: float = 1.0) -> np.ndarray:
     """Damping force ``F = factor dv bCurve(dv)`` [N], centramatic Section 2.1.2.
 
     Parameters
@@ -303,3 +304,7 @@ def degressive_damper_force(
         rebound_coefficient * v / (1.0 + rebound_degressivity * v),
         bump_coefficient * v / (1.0 - bump_degressivity * v),
     )
+
+
+# The old names of RENAMED, for one release (chassis_lib.deprecation).
+__getattr__ = renamed_attribute(__name__)

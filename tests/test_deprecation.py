@@ -1,6 +1,6 @@
-"""The old import paths of the modules that moved (chassis_lib.deprecation): they work for
-one release with a DeprecationWarning naming the new path, and nothing of the project's
-own uses them any more."""
+"""The old import paths of the modules that moved and the old names of renamed functions
+and classes (chassis_lib.deprecation): they work for one release with a DeprecationWarning
+naming the new path or name, and nothing of the project's own uses them any more."""
 
 from __future__ import annotations
 
@@ -13,7 +13,7 @@ from pathlib import Path
 
 import pytest
 
-from chassis_lib.deprecation import MOVED, new_path
+from chassis_lib.deprecation import MOVED, RENAMED, new_path
 from chassis_lib.paths import REPOSITORY_ROOT
 
 OLD_NAMES = [(old, name) for old, groups in MOVED.items() for names in groups.values()
@@ -68,6 +68,44 @@ def test_from_import_and_star_import_of_an_old_path() -> None:
         assert "image_explorer" in dir(old)
 
 
+RENAMED_NAMES = [(module, old, new) for module, names in RENAMED.items()
+                 for old, new in names.items()]  # fmt: skip
+
+
+@pytest.mark.parametrize(("module", "old", "new"), RENAMED_NAMES)
+def test_a_renamed_name_is_the_new_object_with_a_warning(module: str, old: str, new: str) -> None:
+    imported = importlib.import_module(module)
+    assert old not in vars(imported), f"{module}.{old} is still defined: it must only resolve"
+    with pytest.warns(DeprecationWarning, match=rf"^{module}\.{old} is deprecated and will be "
+                      rf"removed in the next release: use {module}\.{new}$") as caught:  # fmt: skip
+        value = getattr(imported, old)
+    assert value is getattr(imported, new)
+    assert caught[0].filename == __file__  # the warning points at the user's line
+    namespace: dict = {}
+    with pytest.warns(DeprecationWarning, match=rf"use {module}\.{new}$"):
+        exec(f"from {module} import {old}", namespace)
+    assert namespace[old] is value
+
+
+def test_a_renamed_module_still_says_what_it_does_not_have() -> None:
+    from chassis_lib.tire import simple_pacejka
+
+    with pytest.raises(AttributeError, match="has no attribute 'load_tires'"):
+        simple_pacejka.load_tires  # noqa: B018 - the attribute access is the test
+
+
+def test_the_old_names_still_load_what_they_loaded() -> None:
+    from chassis_lib.tire import simple_pacejka
+    from chassis_lib.vehicles import quarter_truck
+
+    with pytest.warns(DeprecationWarning, match="use .*load_quarter_truck"):
+        old = quarter_truck.load_truck()
+    assert old == quarter_truck.load_quarter_truck()
+    with pytest.warns(DeprecationWarning, match="use .*rolling_radius"):
+        radius = simple_pacejka.effective_rolling_radius(0.02, old.tire)
+    assert radius == simple_pacejka.rolling_radius(0.02, old.tire)
+
+
 def test_every_name_of_the_table_lives_at_its_new_path() -> None:
     for old, groups in MOVED.items():
         for module, names in groups.items():
@@ -80,8 +118,25 @@ def test_every_name_of_the_table_lives_at_its_new_path() -> None:
 
 
 def _imports_of_moved(source: str) -> list[str]:
+    """Imports of a moved module and uses of a renamed name (imported, or as an attribute
+    of a name the module was imported as)."""
     found = []
-    for node in ast.walk(ast.parse(source)):
+    tree = ast.parse(source)
+    aliases = {}  # local name -> renamed module
+    for node in ast.walk(tree):
+        if isinstance(node, ast.Import):
+            aliases.update({a.asname or a.name: a.name for a in node.names if a.name in RENAMED})
+        elif isinstance(node, ast.ImportFrom) and node.module:
+            aliases.update({a.asname or a.name: f"{node.module}.{a.name}" for a in node.names
+                            if f"{node.module}.{a.name}" in RENAMED})  # fmt: skip
+            found += [f"{node.module}.{a.name}" for a in node.names
+                      if a.name in RENAMED.get(node.module, {})]  # fmt: skip
+    for node in ast.walk(tree):
+        if isinstance(node, ast.Attribute) and isinstance(node.value, ast.Name):
+            module = aliases.get(node.value.id)
+            if module is not None and node.attr in RENAMED[module]:
+                found.append(f"{module}.{node.attr}")
+    for node in ast.walk(tree):
         if isinstance(node, ast.Import):
             found += [a.name for a in node.names if a.name in MOVED]
         elif isinstance(node, ast.ImportFrom) and node.module:

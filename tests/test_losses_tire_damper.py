@@ -59,7 +59,7 @@ def test_camber_and_toe_powers_of_an_elastic_moment_cancel_over_a_cycle() -> Non
 
 
 def test_tire_losses_returns_every_channel() -> None:
-    out = tl.tire_losses(
+    out = tl.tyre_losses(
         lateral_slip_velocity=0.1,
         lateral_force=-500.0,
         longitudinal_force=200.0,

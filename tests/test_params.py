@@ -153,7 +153,7 @@ def test_the_two_papers_truck_files_are_told_apart(data_copy: Path) -> None:
     with pytest.raises(
         ParameterError, match=r"'centramatic/truck\.toml:\[drive\]\.axle_load' = -34000\.0 lb"
     ):
-        quarter_truck.load_truck(centramatic)
+        quarter_truck.load_quarter_truck(centramatic)
 
 
 @pytest.mark.parametrize(
@@ -188,7 +188,7 @@ def test_a_percent_entry_out_of_range_is_said_in_percent(data_copy: Path) -> Non
         match=r"'centramatic/truck\.toml:\[scenario\]\.damper_degradation' = 130\.0 % .*"
         r"\[0, 100\) %",
     ):
-        quarter_truck.load_truck(path)
+        quarter_truck.load_quarter_truck(path)
 
 
 def test_bytes_that_are_not_utf8_name_the_file_and_line(tmp_path: Path) -> None:
@@ -280,7 +280,7 @@ def test_hypothesis_loaders_give_a_named_error_or_finite_parameters(data: st.Dat
 
     loaders = {
         "stefanow2025/truck.toml": load_truck,
-        "centramatic/truck.toml": quarter_truck.load_truck,
+        "centramatic/truck.toml": quarter_truck.load_quarter_truck,
     }
     name = data.draw(st.sampled_from(sorted(loaders)))
     original = (Path(__file__).parents[1] / "data" / name).read_text()

@@ -11,14 +11,14 @@ import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
-from chassis_lib.suspension import DamperCurve, load_damper, spring_rate
+from chassis_lib.suspension import DamperCurve, load_damper_curve, spring_rate
 from chassis_lib.units import INCH, MILE, OUNCE_MASS, POUND_MASS
 from chassis_lib.validation import ParameterError
 from chassis_lib.vehicles import quarter_truck as qt
 from chassis_lib.vehicles.quarter_truck import CHANNELS
 from tests.interrupt import interrupt_after_start
 
-TRUCK = qt.load_truck()
+TRUCK = qt.load_quarter_truck()
 SPEED = 57.5 * MILE / 3600.0  # report Section 3
 HOURS_2 = 7200.0
 
@@ -275,7 +275,7 @@ def test_degradation_message_gives_the_range():
 def test_diverging_solver_raises_with_where_it_failed():
     """A damper 1000x too stiff for the step: RK4 blows up or its ledger stops closing even
     with 64 times the steps; an error that says when, not NaN or work that does not add up."""
-    stiff = qt.load_truck(damper=load_damper(scale=1000.0))
+    stiff = qt.load_quarter_truck(damper=load_damper_curve(scale=1000.0))
     with pytest.raises(
         RuntimeError,
         match=r"(diverged at t = .* state|ledger does not close .* at t = ).*"

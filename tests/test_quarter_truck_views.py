@@ -18,7 +18,7 @@ from chassis_lib.validation import ParameterError
 from chassis_lib.vehicles import quarter_truck as qt
 from chassis_lib.viz import centramatic as figures
 
-TRUCK = qt.load_truck()
+TRUCK = qt.load_quarter_truck()
 SHORT = 60.0  # s: the steady state comes after ~9 s
 
 

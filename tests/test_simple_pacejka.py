@@ -16,7 +16,7 @@ from chassis_lib.tire import simple_pacejka as sp
 from chassis_lib.units import INCH
 from chassis_lib.validation import ParameterError
 
-TIRE = sp.load_tire()
+TIRE = sp.load_simple_pacejka_tyre()
 LOADS = st.floats(1e3, 80e3)
 
 
@@ -101,7 +101,7 @@ def test_mapping_is_exact_with_the_source_shape_factor(fz):
     """With C_x = PCX1 the '89 Fx equals the Pac2002 pure Fx of the source tyre (kappa > 0)."""
     p = _tir_values(data_dir() / "centramatic" / "CityBus_Pac02Tire.tir")
     kappa = np.linspace(1e-4, 1.0, 200)
-    tire = sp.SimplePacejkaTire(
+    tire = sp.SimplePacejkaTyre(
         **{k: getattr(TIRE, k) for k in TIRE.__dataclass_fields__ if k not in ("cx", "table")},
         cx=p["PCX1"],
     )
@@ -206,17 +206,17 @@ def test_effective_rolling_radius_figure_8_limits():
     """r_e(0) = r, slope -(C_r1 C_r2 + C_r3) at 0, asymptote r - (F_zN/k_z) C_r2 pi/2 - C_r3 d."""
     r = TIRE.radius
     rho = TIRE.nominal_load / TIRE.vertical_stiffness
-    assert sp.effective_rolling_radius(0.0, TIRE) == r
-    assert sp.effective_rolling_radius(-0.01, TIRE) == r  # off the ground
+    assert sp.rolling_radius(0.0, TIRE) == r
+    assert sp.rolling_radius(-0.01, TIRE) == r  # off the ground
     h = 1e-8
-    slope = (sp.effective_rolling_radius(h, TIRE) - r) / h
+    slope = (sp.rolling_radius(h, TIRE) - r) / h
     assert slope == pytest.approx(-(TIRE.cr1 * TIRE.cr2 + TIRE.cr3), rel=1e-6)
     d = 50.0
     asymptote = r - rho * TIRE.cr2 * math.pi / 2 - TIRE.cr3 * d
     gap = rho * TIRE.cr2 * rho / (TIRE.cr1 * d)  # pi/2 - atan(x) ~ 1/x
-    assert sp.effective_rolling_radius(d, TIRE) - asymptote == pytest.approx(gap, rel=1e-6)
+    assert sp.rolling_radius(d, TIRE) - asymptote == pytest.approx(gap, rel=1e-6)
     d = np.linspace(0, 0.2, 201)
-    re_ = sp.effective_rolling_radius(d, TIRE)
+    re_ = sp.rolling_radius(d, TIRE)
     assert np.all(np.diff(re_) < 0.0)  # C_r3 small: decreasing in the working range
     # between loaded and unloaded radius at working loads (the static deflection is 0.077
     # m); with C_r1 C_r2 + C_r3 = 1.745 > 1 it dips below r - d for d < 0.038 m
@@ -256,17 +256,17 @@ def test_vertical_force_never_pulls():
     assert sp.vertical_force(0.001, -10.0, TIRE) == 0.0
 
 
-def test_tire_forces_straight_running():
+def test_tyre_forces_straight_running():
     """No lateral slip and no camber: F_y = T_x = T_z = 0; F_x from the longitudinal slip."""
     d = 0.0774
-    re_ = float(sp.effective_rolling_radius(d, TIRE))
-    out = sp.tire_forces(25.0, 0.0, 25.0 * 1.001 / re_, d, 0.0, TIRE)
+    re_ = float(sp.rolling_radius(d, TIRE))
+    out = sp.tyre_forces(25.0, 0.0, 25.0 * 1.001 / re_, d, 0.0, TIRE)
     assert out.fy == 0.0
     assert out.tz == 0.0
     assert out.tx == 0.0
     assert out.fz == pytest.approx(500e3 * d)
     assert out.fx == pytest.approx(float(sp.longitudinal_force(0.001, out.fz, TIRE)), rel=1e-9)
-    braking = sp.tire_forces(25.0, 0.0, 25.0 * 0.999 / re_, d, 0.0, TIRE)
+    braking = sp.tyre_forces(25.0, 0.0, 25.0 * 0.999 / re_, d, 0.0, TIRE)
     assert braking.fx == pytest.approx(-out.fx, rel=1e-9)
 
 
@@ -278,12 +278,12 @@ def test_bad_input_is_rejected():
     with pytest.raises(ParameterError, match="vx"):
         sp.slip_quantities(0.0, 0.0, 10.0, 0.5)
     with pytest.raises(ParameterError, match="cxp"):
-        sp.SimplePacejkaTire(
+        sp.SimplePacejkaTyre(
             **{k: getattr(TIRE, k) for k in TIRE.__dataclass_fields__ if k not in ("cxp", "table")},
             cxp=(1.0, 2.0),
         )
     with pytest.raises(ParameterError, match="rolling_resistance"):
-        sp.SimplePacejkaTire(
+        sp.SimplePacejkaTyre(
             **{
                 k: getattr(TIRE, k)
                 for k in TIRE.__dataclass_fields__

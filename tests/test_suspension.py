@@ -12,7 +12,7 @@ from chassis_lib.paths import data_dir
 from chassis_lib.units import INCH, POUND_MASS, STANDARD_GRAVITY
 from chassis_lib.validation import ParameterError
 
-CURVE = su.load_damper()
+CURVE = su.load_damper_curve()
 VALUES = CURVE.table.si_values()
 
 
@@ -73,29 +73,31 @@ def test_interpolation_and_linear_extrapolation():
 
 @given(st.floats(-1.0, 1.0), st.floats(0.0, 2.0))
 def test_damper_force_dissipates_and_core_matches(dv, factor):
-    force = su.damper_force(dv, CURVE, factor=factor)
+    force = su.damper_curve_force(dv, CURVE, factor=factor)
     assert force * dv >= 0.0
-    core = su.damper_force_core(dv, CURVE.velocities, CURVE.coefficients, factor)
+    core = su.damper_curve_force_core(dv, CURVE.velocities, CURVE.coefficients, factor)
     assert core == pytest.approx(float(force), rel=1e-13, abs=1e-12)
 
 
 def test_force_continuous_through_zero_and_rebound_stronger():
     dv = np.linspace(-0.02, 0.02, 4001)
-    force = su.damper_force(dv, CURVE)
-    assert su.damper_force(0.0, CURVE) == 0.0
+    force = su.damper_curve_force(dv, CURVE)
+    assert su.damper_curve_force(0.0, CURVE) == 0.0
     assert np.max(np.abs(np.diff(force))) < 2.0 * CURVE.coefficients.max() * (dv[1] - dv[0])
-    assert su.damper_force(0.05, CURVE) > -su.damper_force(-0.05, CURVE)  # rebound > bump
+    assert su.damper_curve_force(0.05, CURVE) > -su.damper_curve_force(
+        -0.05, CURVE
+    )  # rebound > bump
 
 
 def test_degradation_and_axle_factor():
     """30 % degradation and the steer axle's 0.7 (centramatic Sections 2.2 and 3)."""
     dv = np.array([-0.05, 0.03])
-    base = su.damper_force(dv, CURVE)
-    np.testing.assert_allclose(su.damper_force(dv, CURVE, factor=0.7 * 0.7), 0.49 * base)
-    scaled = su.load_damper(scale=2.0)
-    np.testing.assert_allclose(su.damper_force(dv, scaled), 2.0 * base)
+    base = su.damper_curve_force(dv, CURVE)
+    np.testing.assert_allclose(su.damper_curve_force(dv, CURVE, factor=0.7 * 0.7), 0.49 * base)
+    scaled = su.load_damper_curve(scale=2.0)
+    np.testing.assert_allclose(su.damper_curve_force(dv, scaled), 2.0 * base)
     with pytest.raises(ParameterError, match="factor"):
-        su.damper_force(dv, CURVE, factor=-0.1)
+        su.damper_curve_force(dv, CURVE, factor=-0.1)
 
 
 def test_bad_curves_are_rejected():
@@ -106,4 +108,4 @@ def test_bad_curves_are_rejected():
     with pytest.raises(ParameterError, match="spanning"):
         su.DamperCurve(np.array([-0.01, 0.01]), np.array([1.0, 1.0]))
     with pytest.raises(ParameterError, match="dv"):
-        su.damper_force(np.nan, CURVE)
+        su.damper_curve_force(np.nan, CURVE)

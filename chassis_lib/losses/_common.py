@@ -4,11 +4,10 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from chassis_lib.params import ParameterTable, build
-from chassis_lib.params import read_section as read_section_of
+from chassis_lib.params import ParameterTable, build, read_section
 from chassis_lib.paths import data_dir
 
-__all__ = ["CHANNELS", "DATA_FOLDER", "channel_index", "load_parameters", "read_section"]
+__all__ = ["CHANNELS", "DATA_FOLDER", "channel_index", "load_parameters", "read_tum2016_section"]
 
 #: Ledger channels of the loss sub-models (names of :data:`chassis_lib.ledger.REGISTRY`), in
 #: the order of a compiled vehicle loop's loss vector (tum2016 Section 3.2; Fig. 12 groups
@@ -36,9 +35,11 @@ def channel_index(channel: str) -> int:
     return CHANNELS.index(channel)
 
 
-def read_section(name: str, section: str = "values", path: Path | None = None) -> ParameterTable:
+def read_tum2016_section(
+    name: str, section: str = "values", path: Path | None = None
+) -> ParameterTable:
     """Read and validate ``[section]`` of ``data/tum2016/<name>`` (or of ``path``)."""
-    return read_section_of(path if path is not None else data_dir() / DATA_FOLDER / name, section)
+    return read_section(path if path is not None else data_dir() / DATA_FOLDER / name, section)
 
 
 def load_parameters(cls: type, name: str, path: Path | None = None, **overrides: float):
@@ -47,6 +48,6 @@ def load_parameters(cls: type, name: str, path: Path | None = None, **overrides:
     ``overrides`` replace file values (SI) for sensitivity cases; the result is validated
     by the dataclass, so an out-of-range override raises a ``ParameterError``.
     """
-    table = read_section(name, path=path)
+    table = read_tum2016_section(name, path=path)
     values = {**table.si_values(), **overrides}
     return build(cls, values, f"{name}:[values]", table=table)

@@ -60,7 +60,7 @@ from typing import NamedTuple
 import numpy as np
 from numba import njit
 
-from chassis_lib.losses._common import load_parameters, read_section
+from chassis_lib.losses._common import load_parameters, read_tum2016_section
 from chassis_lib.params import ParameterTable, bounded, validate_fields
 from chassis_lib.validation import (
     ParameterError,
@@ -331,7 +331,7 @@ def load_brake_targets(path: Path | None = None) -> ParameterTable:
     """The literature targets of the off-brake behaviour (``[targets]`` of
     ``data/tum2016/brake.toml``): running clearance, its pressure, the workshop limit of
     the residual torque and the knock-back ratio, each with its (secondary) source."""
-    return read_section(BRAKE_FILE, "targets", path)
+    return read_tum2016_section(BRAKE_FILE, "targets", path)
 
 
 def initial_state(play_inner: float = 0.0, play_outer: float = 0.0) -> np.ndarray:

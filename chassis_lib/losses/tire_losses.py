@@ -46,6 +46,7 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
+from chassis_lib.deprecation import renamed_attribute
 from chassis_lib.validation import require_finite_array
 
 __all__ = [
@@ -58,12 +59,12 @@ __all__ = [
     "longitudinal_slip_loss_core",
     "rolling_loss",
     "rolling_loss_core",
-    "tire_losses",
     "toe_loss",
     "toe_loss_core",
+    "tyre_losses",
 ]
 
-#: The ledger channels of this module, in the order :func:`tire_losses` returns them.
+#: The ledger channels of this module, in the order :func:`tyre_losses` returns them.
 CHANNELS = (
     "tire_lateral_slip",
     "tire_longitudinal_slip",
@@ -211,7 +212,7 @@ def toe_loss(aligning_moment, steer_rate) -> np.ndarray:
     return -t * r
 
 
-def tire_losses(
+def tyre_losses(
     *,
     lateral_slip_velocity,
     lateral_force,
@@ -241,3 +242,7 @@ def tire_losses(
         "tire_camber": camber_loss(overturning_moment, camber_rate),
         "tire_toe": toe_loss(aligning_moment, steer_rate),
     }
+
+
+# The old names of RENAMED, for one release (chassis_lib.deprecation).
+__getattr__ = renamed_attribute(__name__)

@@ -30,8 +30,8 @@ import dataclasses
 import numpy as np
 import pandas as pd
 
-from chassis_lib.suspension import DamperCurve, load_damper, spring_rate
-from chassis_lib.tire.simple_pacejka import effective_rolling_radius
+from chassis_lib.suspension import DamperCurve, load_damper_curve, spring_rate
+from chassis_lib.tire.simple_pacejka import rolling_radius
 from chassis_lib.units import STANDARD_GRAVITY
 from chassis_lib.validation import (
     ParameterError,
@@ -51,7 +51,7 @@ from chassis_lib.vehicles.quarter_truck import (
     QuarterTruckParameters,
     QuarterTruckResult,
     TruckWork,
-    load_truck,
+    load_quarter_truck,
     simulate,
     truck_work,
 )
@@ -84,7 +84,7 @@ _KWH = 3.6e6
 
 def _truck(truck: QuarterTruckParameters | None) -> QuarterTruckParameters:
     if truck is None:
-        return load_truck()
+        return load_quarter_truck()
     if not isinstance(truck, QuarterTruckParameters):
         raise ParameterError("truck", truck, "a QuarterTruckParameters or None")
     return truck
@@ -195,7 +195,7 @@ def truck_variant(
     changes = {}
     if damper_scale is not None:
         scale = require_real("damper_scale", damper_scale, low=0.0)
-        changes["damper"] = load_damper(scale=scale)
+        changes["damper"] = load_damper_curve(scale=scale)
     tire_changes = {}
     if tire_stiffness is not None:
         tire_changes["vertical_stiffness"] = require_real(
@@ -328,7 +328,7 @@ def static_rolling_radius(
         end.sprung_mass + end.unsprung_mass + mass + (end.balancer_mass if balancer else 0.0)
     ) * STANDARD_GRAVITY
     deflection = truck.tire.static_deflection(weight)
-    return float(effective_rolling_radius(deflection, truck.tire))
+    return float(rolling_radius(deflection, truck.tire))
 
 
 def rolling_radius_readings(

@@ -202,7 +202,7 @@ def class8_truck(
     truck : QuarterTruckParameters, optional
         Default ``data/centramatic``.
     """
-    truck = _quarter.load_truck() if truck is None else truck
+    truck = _quarter.load_quarter_truck() if truck is None else truck
     if rolling_resistance is not None:
         mu_r = require_real("rolling_resistance", rolling_resistance, low=0.0, high=0.1)
         truck = replace(truck, tire=replace(truck.tire, rolling_resistance=mu_r))
@@ -352,7 +352,7 @@ def rolling_resistance_lever(
         the energy put in [-].
     """
     coefficient = load_potentials().si_values()["rolling_resistance_coefficient"]
-    base_truck = _quarter.load_truck()
+    base_truck = _quarter.load_quarter_truck()
     before = {
         "Visio.M": float(load_vehicle().tyre.parameters["QSY1"]),
         "class 8 truck": float(base_truck.tire.rolling_resistance),

@@ -48,6 +48,7 @@ from typing import NamedTuple
 import numpy as np
 from numba import njit
 
+from chassis_lib.deprecation import renamed_attribute
 from chassis_lib.params import (
     ParameterTable,
     bounded,
@@ -63,20 +64,20 @@ from chassis_lib.validation import ParameterError, require_finite_array
 __all__ = [
     "CX",
     "CY",
-    "TIRE_FILE",
-    "SimplePacejkaTire",
+    "TYRE_FILE",
+    "SimplePacejkaForces",
+    "SimplePacejkaTyre",
     "Slips",
-    "TireForces",
     "aligning_torque",
-    "effective_rolling_radius",
     "lateral_force",
-    "load_tire",
+    "load_simple_pacejka_tyre",
     "longitudinal_force",
-    "magic_formula",
+    "magic_formula_curve",
     "overturning_torque",
+    "rolling_radius",
     "rolling_resistance_torque",
     "slip_quantities",
-    "tire_forces",
+    "tyre_forces",
     "vertical_force",
 ]
 
@@ -86,14 +87,14 @@ CX = 1.65
 CY = 1.3
 
 #: Path of the tyre parameters relative to ``data/``.
-TIRE_FILE = Path("centramatic") / "tire.toml"
+TYRE_FILE = Path("centramatic") / "tire.toml"
 
 _SECTIONS = ("vertical", "geometry", "rolling", "rolling_radius", "longitudinal", "lateral")
 _DEG = 180.0 / math.pi
 
 
 @dataclass(frozen=True)
-class SimplePacejkaTire:
+class SimplePacejkaTyre:
     """Parameters of the report's tyre (SI, except the '89 coefficients).
 
     Attributes
@@ -173,10 +174,10 @@ class SimplePacejkaTire:
 
 @cache
 def _tire_file() -> dict:
-    return read_toml(data_dir() / TIRE_FILE)
+    return read_toml(data_dir() / TYRE_FILE)
 
 
-def load_tire(path: Path | None = None) -> SimplePacejkaTire:
+def load_simple_pacejka_tyre(path: Path | None = None) -> SimplePacejkaTyre:
     """Load the report's tyre from ``data/centramatic/tire.toml`` (or ``path``).
 
     Raises
@@ -185,7 +186,7 @@ def load_tire(path: Path | None = None) -> SimplePacejkaTire:
         Naming the entry at fault if the file is malformed or a value out of range.
     """
     raw = read_toml(path) if path is not None else _tire_file()
-    name = data_label(path) if path is not None else TIRE_FILE.as_posix()
+    name = data_label(path) if path is not None else TYRE_FILE.as_posix()
     tables: dict[str, ParameterTable] = {}
     values: dict[str, float] = {}
     for section in (*_SECTIONS, "aligning"):
@@ -221,8 +222,8 @@ def load_tire(path: Path | None = None) -> SimplePacejkaTire:
     missing = sorted(known - set(values))
     if unknown or missing:
         raise ParameterError(name, unknown or missing, "exactly the entries " + ", ".join(known))
-    with in_file_terms(*tables.values(), cls=SimplePacejkaTire):
-        return SimplePacejkaTire(**values, **coefficients, table=tables)
+    with in_file_terms(*tables.values(), cls=SimplePacejkaTyre):
+        return SimplePacejkaTyre(**values, **coefficients, table=tables)
 
 
 # ---------------------------------------------------------------------------------------
@@ -264,7 +265,7 @@ def rolling_radius_core(deflection, radius, stiffness, nominal_load, cr1, cr2, c
     return radius - rho * (cr2 * math.atan(cr1 * d / rho) + cr3 * d / rho)
 
 
-def magic_formula(x, b, c, d, e, sh=0.0, sv=0.0) -> np.ndarray:
+def magic_formula_curve(x, b, c, d, e, sh=0.0, sv=0.0) -> np.ndarray:
     """The basic Magic Formula, centramatic Section 2.1.3 (vectorised).
 
     ``f(x) = D sin(C atan(B (1 - E)(x + S_H) + E atan(B (x + S_H)))) + S_V``
@@ -300,7 +301,7 @@ def _kn(fz) -> np.ndarray:
     return fz * 1e-3
 
 
-def longitudinal_force(slip, fz, tire: SimplePacejkaTire) -> np.ndarray:
+def longitudinal_force(slip, fz, tire: SimplePacejkaTyre) -> np.ndarray:
     """Pure longitudinal force Fx [N], centramatic Section 2.1.3 ('89 form).
 
     Parameters
@@ -309,7 +310,7 @@ def longitudinal_force(slip, fz, tire: SimplePacejkaTire) -> np.ndarray:
         Longitudinal slip kappa = v_sx / |v_x| [-] (0.01 = 1 %), signed.
     fz : array_like
         Vertical load [N] >= 0.
-    tire : SimplePacejkaTire
+    tire : SimplePacejkaTyre
 
     Returns
     -------
@@ -330,10 +331,10 @@ def longitudinal_force(slip, fz, tire: SimplePacejkaTire) -> np.ndarray:
     with np.errstate(divide="ignore", invalid="ignore"):
         b = np.where(d > 0.0, (c[2] * f * f + c[3] * f) * np.exp(-c[4] * f) / (tire.cx * d), 0.0)
     e = c[5] * f * f + c[6] * f + c[7]
-    return magic_formula(x, b, tire.cx, np.where(d > 0.0, d, 0.0), e)
+    return magic_formula_curve(x, b, tire.cx, np.where(d > 0.0, d, 0.0), e)
 
 
-def _lateral_factors(f, gamma, tire: SimplePacejkaTire):
+def _lateral_factors(f, gamma, tire: SimplePacejkaTyre):
     c = tire.cyp
     d = c[0] * f * f + c[1] * f
     with np.errstate(divide="ignore", invalid="ignore"):
@@ -348,7 +349,7 @@ def _lateral_factors(f, gamma, tire: SimplePacejkaTire):
     return b, np.where(d > 0.0, d, 0.0), e, sh, np.where(f > 0.0, sv, 0.0)
 
 
-def lateral_force(slip_angle, fz, tire: SimplePacejkaTire, camber=0.0) -> np.ndarray:
+def lateral_force(slip_angle, fz, tire: SimplePacejkaTyre, camber=0.0) -> np.ndarray:
     """Magic Formula value Y_y [N] of the lateral force, centramatic Section 2.1.3.
 
     Parameters
@@ -357,7 +358,7 @@ def lateral_force(slip_angle, fz, tire: SimplePacejkaTire, camber=0.0) -> np.nda
         Equivalent slip angle X_y [rad] (converted to degrees inside).
     fz : array_like
         Vertical load [N] >= 0.
-    tire : SimplePacejkaTire
+    tire : SimplePacejkaTyre
     camber : array_like
         Camber angle gamma [rad] (converted to degrees inside).
 
@@ -365,7 +366,7 @@ def lateral_force(slip_angle, fz, tire: SimplePacejkaTire, camber=0.0) -> np.nda
     -------
     numpy.ndarray
         Y_y [N]; the force on the tyre is ``F_y = Y_y sin(alpha_lambda)`` (see
-        :func:`tire_forces`): it opposes the lateral slip velocity.
+        :func:`tyre_forces`): it opposes the lateral slip velocity.
 
     Notes
     -----
@@ -378,12 +379,12 @@ def lateral_force(slip_angle, fz, tire: SimplePacejkaTire, camber=0.0) -> np.nda
     f = _kn(fz)
     gamma = _DEG * require_finite_array("camber", camber)
     b, d, e, sh, sv = _lateral_factors(f, gamma, tire)
-    return magic_formula(
+    return magic_formula_curve(
         _DEG * require_finite_array("slip_angle", slip_angle), b, tire.cy, d, e, sh, sv
     )
 
 
-def aligning_torque(slip_angle, fz, tire: SimplePacejkaTire, camber=0.0) -> np.ndarray:
+def aligning_torque(slip_angle, fz, tire: SimplePacejkaTyre, camber=0.0) -> np.ndarray:
     """Magic Formula value Y_n [N m] of the self-aligning torque, centramatic Section 2.1.3.
 
     The report gives only ``T_z = -Y_n sin(alpha_lambda)`` and says that X_n ... S_Vn are
@@ -399,7 +400,7 @@ def aligning_torque(slip_angle, fz, tire: SimplePacejkaTire, camber=0.0) -> np.n
         Equivalent slip angle [rad].
     fz : array_like
         Vertical load [N] >= 0.
-    tire : SimplePacejkaTire
+    tire : SimplePacejkaTyre
     camber : array_like
         Camber [rad].
     """
@@ -416,7 +417,7 @@ def aligning_torque(slip_angle, fz, tire: SimplePacejkaTire, camber=0.0) -> np.n
     e = (c[5] * f * f + c[6] * f + c[7]) / (1.0 - c[12] * gamma)
     sv = np.where(f > 0.0, (c[9] * f * f + c[10] * f) * gamma, 0.0)
     x = _DEG * require_finite_array("slip_angle", slip_angle)
-    return magic_formula(x, b, tire.cn, np.where(d > 0.0, d, 0.0), e, c[8] * gamma, sv)
+    return magic_formula_curve(x, b, tire.cn, np.where(d > 0.0, d, 0.0), e, c[8] * gamma, sv)
 
 
 class Slips(NamedTuple):
@@ -503,7 +504,7 @@ def slip_quantities(vx, vy, omega, effective_radius) -> Slips:
     )
 
 
-def effective_rolling_radius(deflection, tire: SimplePacejkaTire) -> np.ndarray:
+def rolling_radius(deflection, tire: SimplePacejkaTyre) -> np.ndarray:
     """Effective rolling radius r_e [m], centramatic Section 2.1.3 (its Figure 8).
 
     ``r_e = r - (F_zN / k_z) (C_r2 atan(C_r1 d_z k_z / F_zN) + C_r3 d_z k_z / F_zN)``
@@ -513,7 +514,7 @@ def effective_rolling_radius(deflection, tire: SimplePacejkaTire) -> np.ndarray:
     deflection : array_like
         Vertical tyre deflection d_z [m]; negative values (tyre off the ground) count
         as 0.
-    tire : SimplePacejkaTire
+    tire : SimplePacejkaTyre
 
     Notes
     -----
@@ -528,7 +529,7 @@ def effective_rolling_radius(deflection, tire: SimplePacejkaTire) -> np.ndarray:
     return tire.radius - rho * (tire.cr2 * np.arctan(tire.cr1 * d / rho) + tire.cr3 * d / rho)
 
 
-def rolling_resistance_torque(vx, fz, tire: SimplePacejkaTire) -> np.ndarray:
+def rolling_resistance_torque(vx, fz, tire: SimplePacejkaTyre) -> np.ndarray:
     """Rolling resistance torque T_y [N m], centramatic Section 2.1.3.
 
     ``T_y = -mu_r r F_z sign(v_x)`` for ``|v_x| > v_e``, ``-mu_r r F_z v_x / v_e`` below.
@@ -539,7 +540,7 @@ def rolling_resistance_torque(vx, fz, tire: SimplePacejkaTire) -> np.ndarray:
         Forward speed [m/s].
     fz : array_like
         Vertical load [N] >= 0.
-    tire : SimplePacejkaTire
+    tire : SimplePacejkaTyre
     """
     vx = require_finite_array("vx", vx)
     fz = _kn(fz) * 1e3
@@ -547,20 +548,20 @@ def rolling_resistance_torque(vx, fz, tire: SimplePacejkaTire) -> np.ndarray:
     return -tire.rolling_resistance * tire.radius * fz * ramp
 
 
-def overturning_torque(camber, tire: SimplePacejkaTire) -> np.ndarray:
+def overturning_torque(camber, tire: SimplePacejkaTyre) -> np.ndarray:
     """Overturning torque T_x = -w^2 k_z gamma / 12 [N m], centramatic Section 2.1.3.
 
     Parameters
     ----------
     camber : array_like
         Camber angle gamma [rad].
-    tire : SimplePacejkaTire
+    tire : SimplePacejkaTyre
     """
     gamma = require_finite_array("camber", camber)
     return -(tire.width**2) * tire.vertical_stiffness * gamma / 12.0
 
 
-def vertical_force(deflection, deflection_rate, tire: SimplePacejkaTire) -> np.ndarray:
+def vertical_force(deflection, deflection_rate, tire: SimplePacejkaTyre) -> np.ndarray:
     """Vertical tyre force F_z = k_z d_z + b_z dd_z/dt [N], never pulling (>= 0).
 
     centramatic Section 2.1.3 ("Tire Dynamics"). Departure: the report's linear law is
@@ -573,7 +574,7 @@ def vertical_force(deflection, deflection_rate, tire: SimplePacejkaTire) -> np.n
         d_z [m] (positive: compressed).
     deflection_rate : array_like
         dd_z/dt [m/s].
-    tire : SimplePacejkaTire
+    tire : SimplePacejkaTyre
     """
     d = require_finite_array("deflection", deflection)
     rate = require_finite_array("deflection_rate", deflection_rate)
@@ -581,8 +582,8 @@ def vertical_force(deflection, deflection_rate, tire: SimplePacejkaTire) -> np.n
     return np.where(d > 0.0, np.maximum(force, 0.0), 0.0)
 
 
-class TireForces(NamedTuple):
-    """Forces [N] and torques [N m] of :func:`tire_forces` (TYDEX W axes), with r_e [m]."""
+class SimplePacejkaForces(NamedTuple):
+    """Forces [N] and torques [N m] of :func:`tyre_forces` (TYDEX W axes), with r_e [m]."""
 
     fx: np.ndarray
     fy: np.ndarray
@@ -594,9 +595,9 @@ class TireForces(NamedTuple):
     slips: Slips
 
 
-def tire_forces(
-    vx, vy, omega, deflection, deflection_rate, tire: SimplePacejkaTire, camber=0.0
-) -> TireForces:
+def tyre_forces(
+    vx, vy, omega, deflection, deflection_rate, tire: SimplePacejkaTyre, camber=0.0
+) -> SimplePacejkaForces:
     """All forces and torques of the report's tyre at one state, centramatic Section 2.1.3.
 
     Parameters
@@ -607,25 +608,25 @@ def tire_forces(
         Wheel angular velocity [rad/s].
     deflection, deflection_rate : array_like
         Vertical deflection d_z [m] and its rate [m/s].
-    tire : SimplePacejkaTire
+    tire : SimplePacejkaTyre
     camber : array_like
         Camber [rad].
 
     Returns
     -------
-    TireForces
+    SimplePacejkaForces
         ``F_x = Y_x cos(alpha_lambda)``, ``F_y = Y_y sin(alpha_lambda)``, ``T_z = -Y_n
         sin(alpha_lambda)``, with ``Y_x``, ``Y_y``, ``Y_n`` evaluated at the equivalent
         slips of the total slip velocity; F_z, T_x, T_y as in :func:`vertical_force`,
         :func:`overturning_torque`, :func:`rolling_resistance_torque`.
     """
-    re = effective_rolling_radius(deflection, tire)
+    re = rolling_radius(deflection, tire)
     slips = slip_quantities(vx, vy, omega, re)
     fz = vertical_force(deflection, deflection_rate, tire)
     yx = longitudinal_force(slips.longitudinal, fz, tire)
     yy = lateral_force(slips.lateral, fz, tire, camber)
     yn = aligning_torque(slips.lateral, fz, tire, camber)
-    return TireForces(
+    return SimplePacejkaForces(
         fx=yx * slips.cos_alpha,
         fy=yy * slips.sin_alpha,
         fz=fz,
@@ -635,3 +636,7 @@ def tire_forces(
         effective_radius=re,
         slips=slips,
     )
+
+
+# The old names of RENAMED, for one release (chassis_lib.deprecation).
+__getattr__ = renamed_attribute(__name__)

@@ -35,7 +35,7 @@ from typing import NamedTuple
 import numpy as np
 from numba import njit
 
-from chassis_lib.suspension import damper_force_core
+from chassis_lib.suspension import damper_curve_force_core
 from chassis_lib.tire.simple_pacejka import fx_magic, rolling_radius_core
 
 __all__ = [
@@ -151,7 +151,7 @@ def _forces(tau, y, p, cfx, dvel, dcoef, out):
     s = p.spring_preload - (z_s - z_u)
     f_spring = p.spring_rate * s
     dv = w_s - w_u
-    f_damper = damper_force_core(dv, dvel, dcoef, p.damper_factor)
+    f_damper = damper_curve_force_core(dv, dvel, dcoef, p.damper_factor)
 
     # Imbalance on the wheel circumference, turning forwards (clockwise seen with x
     # forward and z up): rho = r_i (cos phi, sin phi), phi = phi_0 - omega t.

@@ -38,6 +38,7 @@ from pathlib import Path
 import numpy as np
 from scipy.optimize import brentq
 
+from chassis_lib.deprecation import renamed_attribute
 from chassis_lib.ledger import (
     Ledger,
     RenamedKeys,
@@ -56,12 +57,12 @@ from chassis_lib.params import (
 )
 from chassis_lib.paths import data_dir
 from chassis_lib.progress import SimulationInterrupted, run_chunked
-from chassis_lib.suspension import DamperCurve, load_damper, spring_rate
+from chassis_lib.suspension import DamperCurve, load_damper_curve, spring_rate
 from chassis_lib.tire.simple_pacejka import (
-    SimplePacejkaTire,
-    effective_rolling_radius,
+    SimplePacejkaTyre,
     fx_magic,
-    load_tire,
+    load_simple_pacejka_tyre,
+    rolling_radius,
 )
 from chassis_lib.units import STANDARD_GRAVITY, from_si
 from chassis_lib.validation import (
@@ -81,7 +82,7 @@ __all__ = [
     "QuarterTruckResult",
     "TruckWork",
     "WheelEnd",
-    "load_truck",
+    "load_quarter_truck",
     "savings",
     "simulate",
     "static_work",
@@ -226,7 +227,7 @@ class QuarterTruckParameters:
     air_density : float
         rho [kg/m^3].
     drive, trailer, steer : WheelEnd
-    tire : SimplePacejkaTire
+    tire : SimplePacejkaTyre
     damper : DamperCurve
     table : dict of ParameterTable
         Sections of the truck file (not compared).
@@ -245,7 +246,7 @@ class QuarterTruckParameters:
     drive: WheelEnd | None = None
     trailer: WheelEnd | None = None
     steer: WheelEnd | None = None
-    tire: SimplePacejkaTire | None = field(default=None, repr=False)
+    tire: SimplePacejkaTyre | None = field(default=None, repr=False)
     damper: DamperCurve | None = field(default=None, repr=False)
     table: dict | None = field(default=None, compare=False, repr=False)
 
@@ -254,8 +255,8 @@ class QuarterTruckParameters:
         for axle in AXLES:
             if not isinstance(getattr(self, axle), WheelEnd):
                 raise ParameterError(f"truck.{axle}", getattr(self, axle), "a WheelEnd")
-        if not isinstance(self.tire, SimplePacejkaTire):
-            raise ParameterError("truck.tire", self.tire, "a SimplePacejkaTire")
+        if not isinstance(self.tire, SimplePacejkaTyre):
+            raise ParameterError("truck.tire", self.tire, "a SimplePacejkaTyre")
         if not isinstance(self.damper, DamperCurve):
             raise ParameterError("truck.damper", self.damper, "a DamperCurve")
         total = sum(getattr(self, a).axle_load for a in AXLES)
@@ -312,10 +313,10 @@ def _truck_file() -> dict:
     return read_toml(data_dir() / TRUCK_FILE)
 
 
-def load_truck(
+def load_quarter_truck(
     path: Path | None = None,
     *,
-    tire: SimplePacejkaTire | None = None,
+    tire: SimplePacejkaTyre | None = None,
     damper: DamperCurve | None = None,
 ) -> QuarterTruckParameters:
     """Load the quarter-truck parameters (``data/centramatic/truck.toml`` unless ``path``).
@@ -324,7 +325,7 @@ def load_truck(
     ----------
     path : pathlib.Path, optional
         A file in the format of ``data/centramatic/truck.toml``.
-    tire : SimplePacejkaTire, optional
+    tire : SimplePacejkaTyre, optional
         Tyre; ``None`` loads ``data/centramatic/tire.toml``.
     damper : DamperCurve, optional
         Damper curve; ``None`` loads ``data/centramatic/damper.toml``.
@@ -358,15 +359,15 @@ def load_truck(
             **scenario,
             **common,
             **ends,
-            tire=tire if tire is not None else load_tire(),
-            damper=damper if damper is not None else load_damper(),
+            tire=tire if tire is not None else load_simple_pacejka_tyre(),
+            damper=damper if damper is not None else load_damper_curve(),
             table=tables,
         )
 
 
 @cache
 def _default_truck() -> QuarterTruckParameters:
-    return load_truck()
+    return load_quarter_truck()
 
 
 # ---------------------------------------------------------------------------------------
@@ -483,11 +484,11 @@ def _static_state(truck: QuarterTruckParameters, end: WheelEnd, balancer: bool, 
     eccentric = 0.0 if balancer else imbalance
     load = (end.sprung_mass + centred + eccentric) * STANDARD_GRAVITY
     deflection = load / tire.vertical_stiffness
-    radius = float(effective_rolling_radius(deflection, tire))
+    radius = float(rolling_radius(deflection, tire))
     return centred, eccentric, load, deflection, radius
 
 
-def _drive_slip(force: float, load: float, tire: SimplePacejkaTire, speed: float) -> float:
+def _drive_slip(force: float, load: float, tire: SimplePacejkaTyre, speed: float) -> float:
     """Longitudinal slip [-] at which the tyre carries ``force`` [N] under ``load`` [N]."""
     if force <= 0.0:
         return 0.0
@@ -644,7 +645,7 @@ def simulate(
         Damping degradation in [0, 1): the damping coefficient is multiplied by
         ``1 - damper_degradation`` (the report's 30 %).
     truck : QuarterTruckParameters, optional
-        ``None`` means :func:`load_truck` (``data/centramatic``).
+        ``None`` means :func:`load_quarter_truck` (``data/centramatic``).
     steps_per_revolution : int
         RK4 steps per wheel revolution, from 16 to 2**20 (default 128, i.e. about 1 ms at
         57.5 mph; see the convergence test in ``tests/test_quarter_truck.py``).
@@ -1057,3 +1058,7 @@ def savings(without: TruckWork | float, with_balancer: TruckWork | float) -> flo
             "with_balancer", w_n, f"a work whose saving against without = {w_o!r} J is finite"
         )
     return saving
+
+
+# The old names of RENAMED, for one release (chassis_lib.deprecation).
+__getattr__ = renamed_attribute(__name__)

@@ -19,7 +19,7 @@ import numpy as np
 from chassis_lib.studies.centramatic import savings_sweep, wheel_end_comparison
 from chassis_lib.units import to_si
 from chassis_lib.validation import require_real
-from chassis_lib.vehicles.quarter_truck import QuarterTruckResult, load_truck
+from chassis_lib.vehicles.quarter_truck import QuarterTruckResult, load_quarter_truck
 from chassis_lib.viz.explorer import animated_legend, fit_limits, image_explorer, set_limits
 
 __all__ = [
@@ -205,7 +205,7 @@ def quarter_truck_explorer(
 
     import ipywidgets as widgets
 
-    truck = load_truck()
+    truck = load_quarter_truck()
     style = {"description_width": "initial"}
     controls = {
         "speed_mph": widgets.FloatSlider(
