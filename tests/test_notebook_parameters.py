@@ -2,11 +2,15 @@
 ParameterError naming the parameter, its value and what is allowed. A good set of new
 parameters runs through.
 
-For each notebook one wrong parameter goes the user's way, through papermill (its
-injected cell, a kernel, the stop in the right cell). The wrong type of every other
-parameter is checked by running the notebook's own cells up to the validation cell in
-this process, with the value injected after the parameters cell as papermill does: the
-same code, without a kernel start (seconds) per parameter."""
+For one notebook of each paper a wrong parameter goes the user's way, through papermill
+(its injected cell, a kernel, the stop in the right cell). The wrong type of every
+parameter of every notebook is checked by running the notebook's own cells up to the
+validation cell in this process, with the value injected after the parameters cell as
+papermill does: the same code and the same cell, without a kernel start per case (a
+papermill run of a notebook that stops in its validation cell costs 4-6 s of CPU, its
+imports and the kernel, 41 of them a sixth of the suite's CPU time beside the nbval
+runs; what papermill adds to the in-process run, the injection after the tagged cell and
+the kernel, is the same machinery for every notebook)."""
 
 from __future__ import annotations
 
@@ -70,7 +74,12 @@ def _label(path: Path) -> str:
     return f"{path.parent.name}/{path.stem}"
 
 
-FIRST = [(path, *next(iter(parameter_defaults(load_notebook(path)).items()))) for path in NOTEBOOKS]
+#: One notebook of each paper (the first of its folder) and its first parameter.
+THROUGH_PAPERMILL = {path.parent: path for path in sorted(NOTEBOOKS, reverse=True)}.values()
+FIRST = [
+    (path, *next(iter(parameter_defaults(load_notebook(path)).items())))
+    for path in sorted(THROUGH_PAPERMILL)
+]
 CASES = [
     (path, name, default)
     for path in NOTEBOOKS
@@ -111,10 +120,18 @@ def test_wrong_type_of_every_parameter_stops_in_the_validation_cell(
         ("soils_to_plot", ["sand", "peat"], "unknown entry 'peat'"),
     ],
 )
-def test_out_of_range_or_unknown_name_stops(
-    name: str, value: object, allowed: str, tmp_path: Path
+def test_out_of_range_or_unknown_entry_stops_in_the_validation_cell(
+    name: str, value: object, allowed: str, tmp_path: Path, monkeypatch: pytest.MonkeyPatch
 ) -> None:
-    expect_stop(TABLES, tmp_path, name, value, allowed)
+    monkeypatch.chdir(tmp_path)
+    with pytest.raises(ParameterError) as info:
+        run_to_validation(TABLES, name, value)
+    assert f"parameter '{name}' = {value!r}" in str(info.value)
+    assert allowed in str(info.value)
+
+
+def test_a_list_with_an_unknown_entry_stops_through_papermill(tmp_path: Path) -> None:
+    expect_stop(TABLES, tmp_path, "soils_to_plot", ["sand", "peat"], "unknown entry 'peat'")
 
 
 def test_new_parameters_run_through(tmp_path: Path) -> None:

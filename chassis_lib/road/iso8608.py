@@ -62,7 +62,6 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
-from scipy import signal, special
 
 from chassis_lib.validation import (
     ParameterError,
@@ -215,6 +214,10 @@ def isotropic_coherence(
         raise ParameterError("spatial_frequency", spatial_frequency, "values >= 0 cycles/m")
     width = require_real("track_width", track_width, low=0.0, high=10.0, low_open=True, unit="m")
     w = require_real("waviness", waviness, low=0.0, high=10.0, low_open=True)
+    # scipy.special, like scipy.signal below, is imported where it is used: the two cost
+    # ~1.5 s of CPU at import, in every kernel and sweep worker that builds a road
+    from scipy import special
+
     order = 0.5 * w
     z = 2.0 * math.pi * n * width
     safe = np.where(z > 0.0, z, 1.0)
@@ -453,6 +456,8 @@ def welch_psd(
         Estimated G_d(n) [m^3]. With K averaged segments its relative standard
         deviation is about 1/sqrt(K) per frequency bin.
     """
+    from scipy import signal  # imported here: see isotropic_coherence
+
     h = require_finite_array("elevation", elevation)
     samples = _segment(dx, segment_length, h.size)
     return signal.welch(h, fs=1.0 / dx, window="hann", nperseg=samples, detrend="constant")
@@ -478,6 +483,8 @@ def welch_coherence(
     b = require_finite_array("right", right)
     if a.shape != b.shape:
         raise ParameterError("right", b.shape, f"the shape of left {a.shape}")
+    from scipy import signal  # imported here: see isotropic_coherence
+
     samples = _segment(dx, segment_length, a.size)
     return signal.coherence(a, b, fs=1.0 / dx, window="hann", nperseg=samples)
 
