@@ -74,6 +74,8 @@ _UNITS: dict[str, tuple[float, str]] = {
     "kWh": (3.6e6, "J"),
     # quarter-truck model of centramatic (chassis_lib.vehicles.quarter_truck, suspension)
     "N*s/m": (1.0, "N*s/m"),
+    "1/s": (1.0, "1/s"),
+    "1/s^2": (1.0, "1/s^2"),
     "kN*s/m": (1e3, "N*s/m"),
     "m^2": (1.0, "m^2"),
     "ft^2": ((12.0 * INCH) ** 2, "m^2"),

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import math
+from dataclasses import replace
 from pathlib import Path
 
 import pytest
@@ -80,3 +82,35 @@ def test_missing_entry_is_named(tmp_path: Path) -> None:
     path.write_text("\n".join(kept))
     with pytest.raises(ParameterError, match="wheelbase"):
         load_main_parameters(path=path)
+
+
+def test_driver_gains_are_data_and_enter_the_packed_loop() -> None:
+    """The driver's gains come from [driver] of two_track.toml (assumed), in SI, and are
+    what the compiled loop gets (the speed gains per unit mass)."""
+    from chassis_lib.vehicles import _two_track_kernel as kernel
+    from chassis_lib.vehicles.two_track import _pack, load_driver_gains, load_vehicle
+
+    gains = load_driver_gains()
+    assert gains.speed_gain == 1.0
+    assert gains.max_steering_wheel_angle == pytest.approx(math.radians(540.0), rel=1e-15)
+    assert {e.status for e in gains.table.entries.values()} == {"assumed"}
+    vehicle = load_vehicle()
+    assert vehicle.driver == gains
+    softer = vehicle.with_changes(driver=replace(gains, yaw_rate_gain=0.02))
+    for v in (vehicle, softer):
+        packed = _pack(v, losses=True, mode=0, dt_in=0.01, n_in=2, road_dx=0.1, road_n=2)
+        assert packed.P[kernel.P_KP_V] == pytest.approx(v.driver.speed_gain * v.mass)
+        assert packed.P[kernel.P_KI_R] == v.driver.yaw_rate_integral_gain
+        assert packed.P[kernel.P_KP_R] == v.driver.yaw_rate_gain
+
+
+def test_bad_driver_gain_is_named(tmp_path: Path) -> None:
+    from chassis_lib.vehicles.two_track import load_driver_gains
+
+    text = (Path(__file__).parents[1] / "data/tum2016/two_track.toml").read_text()
+    old = 'value = 0.07, unit = "s"'
+    assert old in text
+    path = tmp_path / "two_track.toml"
+    path.write_text(text.replace(old, 'value = -0.07, unit = "s"'))
+    with pytest.raises(ParameterError, match=r"driver\.yaw_rate_gain"):
+        load_driver_gains(path)

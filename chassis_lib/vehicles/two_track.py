@@ -130,6 +130,7 @@ __all__ = [
     "SOURCE_CHANNELS",
     "VEHICLES",
     "ChassisParameters",
+    "DriverGains",
     "IntegrationError",
     "SimulationResult",
     "TwoTrackVehicle",
@@ -377,6 +378,8 @@ class TwoTrackVehicle:
         The loss sub-models.
     powertrain : Powertrain
         Motor, inverter, gearbox and battery upstream of the differential outputs.
+    driver : DriverGains
+        The gains of the driver that follows the traces (assumed).
     regeneration : str
         A key of :data:`REGENERATION_MODES`.
     extra_mass : float
@@ -400,6 +403,7 @@ class TwoTrackVehicle:
     brake: CaliperDrag = field(repr=False)
     steering: PowerSteering = field(repr=False)
     powertrain: Powertrain = field(repr=False)
+    driver: DriverGains = field(repr=False)
     regeneration: str = "powertrain"
     extra_mass: float = 0.0
     damper_recuperation: float = 0.0
@@ -439,6 +443,42 @@ class TwoTrackVehicle:
         return replace(self, chassis=replace(self.chassis, **changes))
 
 
+@dataclass(frozen=True)
+class DriverGains:
+    """Gains of the driver that follows the speed and yaw-rate traces (tum2016 Section 3.3;
+    all ``assumed``, ``[driver]`` of ``data/tum2016/two_track.toml``, SI units).
+
+    The drive force asks ``m (speed_gain e_v + speed_integral_gain integral(e_v))`` on top
+    of the feed-forward of the cycle's acceleration and the guessed resistances; the
+    road-wheel steer angle is the single-track feed-forward plus ``yaw_rate_gain e_r +
+    yaw_rate_integral_gain integral(e_r)``, times the steering ratio, clipped at
+    ``max_steering_wheel_angle``.
+    """
+
+    speed_gain: float = bounded(0.0, 100.0, low_open=True, unit="1/s")
+    speed_integral_gain: float = bounded(0.0, 100.0, unit="1/s^2")
+    yaw_rate_gain: float = bounded(0.0, 10.0, unit="s")
+    yaw_rate_integral_gain: float = bounded(0.0, 100.0)
+    max_steering_wheel_angle: float = bounded(0.0, 4.0 * math.pi, low_open=True, unit="rad")
+    table: ParameterTable | None = field(default=None, repr=False, compare=False)
+
+    def __post_init__(self) -> None:
+        validate_fields(self, "driver.")
+
+
+def load_driver_gains(path: Path | None = None) -> DriverGains:
+    """The driver's gains from ``[driver]`` of ``data/tum2016/two_track.toml`` (or ``path``).
+
+    Raises
+    ------
+    ParameterError
+        If an entry is malformed, missing or out of range (the message names it).
+    """
+    file = path if path is not None else data_dir() / VEHICLES["visio_m"][1]
+    table = read_section(file, "driver")
+    return build(DriverGains, table.si_values(), f"{file.name}:[driver]", table=table)
+
+
 def load_vehicle(name: str = "visio_m") -> TwoTrackVehicle:
     """Load the two-track vehicle ``name`` (Table 1, the assumed parameters, the tyre and the
     loss sub-models of tum2016 for ``"visio_m"``).
@@ -462,6 +502,7 @@ def load_vehicle(name: str = "visio_m") -> TwoTrackVehicle:
         brake=load_brake(),
         steering=load_power_steering(),
         powertrain=load_powertrain(),
+        driver=load_driver_gains(file),
         name=name,
     )
 
@@ -576,13 +617,13 @@ def _pack(vehicle: TwoTrackVehicle, *, losses: bool, mode: int, dt_in: float, n_
     P[K.P_OMEGA_B] = ch.brake_torque_smoothing
     P[K.P_F_COAST] = ch.coasting_force_limit
     P[K.P_BRAKE_GAIN] = 2.0 * vehicle.brake.torque_per_force * vehicle.brake.piston_area
-    # driver gains: speed error 1 m/s -> m * 1 m/s^2; yaw rate error 0.1 rad/s -> 0.4 deg
-    P[K.P_KP_V] = 1.0 * m
-    P[K.P_KI_V] = 0.2 * m
-    P[K.P_KP_R] = 0.07
-    P[K.P_KI_R] = 0.5
+    driver = vehicle.driver  # the speed gains are per unit mass in the file
+    P[K.P_KP_V] = driver.speed_gain * m
+    P[K.P_KI_V] = driver.speed_integral_gain * m
+    P[K.P_KP_R] = driver.yaw_rate_gain
+    P[K.P_KI_R] = driver.yaw_rate_integral_gain
     P[K.P_K_FF] = k_ff
-    P[K.P_MAX_SW] = 540.0 * _DEG
+    P[K.P_MAX_SW] = driver.max_steering_wheel_angle
     P[K.P_DS_LOSS_SCALE] = vehicle.drive_shaft_loss_scale
     P[K.P_BRAKE_DRAG_ON] = 1.0 if vehicle.brake_drag else 0.0
     P[K.P_DAMPER_RECUP] = vehicle.damper_recuperation
