@@ -15,7 +15,8 @@ The rule
 3. **One exception**: a model module may use the private names of its compiled-kernel
    companions (:data:`KERNEL_COMPANIONS`): the numba kernels of a model live in a module
    of their own only because numba compiles and caches them by module, so the two files
-   are one unit (e.g. ``vehicles/offroad_truck.py`` and ``vehicles/_truck_kernel.py``).
+   are one unit (e.g. ``vehicles/offroad_truck/simulation.py`` and
+   ``vehicles/_truck_kernel.py``).
 
 Imports anywhere in a module count, inside functions too (``ast.walk``). Only
 ``chassis_lib`` is checked: the tests may look inside a module they test.
@@ -63,7 +64,9 @@ LAYER_OF = {
 
 #: Model module -> the compiled-kernel modules whose private names it may use.
 KERNEL_COMPANIONS = {
-    "chassis_lib.vehicles.offroad_truck": (
+    "chassis_lib.vehicles.offroad_truck.case": ("chassis_lib.vehicles._truck_steady",),
+    "chassis_lib.vehicles.offroad_truck.steady": ("chassis_lib.vehicles._truck_steady",),
+    "chassis_lib.vehicles.offroad_truck.simulation": (
         "chassis_lib.vehicles._truck_kernel",
         "chassis_lib.vehicles._truck_steady",
     ),
@@ -255,6 +258,6 @@ def test_the_checks_catch_what_they_are_for(monkeypatch: pytest.MonkeyPatch, tmp
         "chassis_lib.validation._hidden",
         "chassis_lib.vehicles._truck_kernel._private",
     ]
-    monkeypatch.setitem(MODULES, "chassis_lib.vehicles.offroad_truck", source)
-    problems = private_violations("chassis_lib.vehicles.offroad_truck")
+    monkeypatch.setitem(MODULES, "chassis_lib.vehicles.offroad_truck.simulation", source)
+    problems = private_violations("chassis_lib.vehicles.offroad_truck.simulation")
     assert not any("_truck_kernel" in p for p in problems)  # its own companion
