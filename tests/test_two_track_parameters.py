@@ -87,7 +87,6 @@ def test_missing_entry_is_named(tmp_path: Path) -> None:
 def test_driver_gains_are_data_and_enter_the_packed_loop() -> None:
     """The driver's gains come from [driver] of two_track.toml (assumed), in SI, and are
     what the compiled loop gets (the speed gains per unit mass)."""
-    from chassis_lib.vehicles import _two_track_kernel as kernel
     from chassis_lib.vehicles.two_track import _pack, load_driver_gains, load_vehicle
 
     gains = load_driver_gains()
@@ -99,9 +98,9 @@ def test_driver_gains_are_data_and_enter_the_packed_loop() -> None:
     softer = vehicle.with_changes(driver=replace(gains, yaw_rate_gain=0.02))
     for v in (vehicle, softer):
         packed = _pack(v, losses=True, mode=0, dt_in=0.01, n_in=2, road_dx=0.1, road_n=2)
-        assert packed.P[kernel.P_KP_V] == pytest.approx(v.driver.speed_gain * v.mass)
-        assert packed.P[kernel.P_KI_R] == v.driver.yaw_rate_integral_gain
-        assert packed.P[kernel.P_KP_R] == v.driver.yaw_rate_gain
+        assert packed.scalars.kp_v == pytest.approx(v.driver.speed_gain * v.mass)
+        assert packed.scalars.ki_r == v.driver.yaw_rate_integral_gain
+        assert packed.scalars.kp_r == v.driver.yaw_rate_gain
 
 
 def test_bad_driver_gain_is_named(tmp_path: Path) -> None:

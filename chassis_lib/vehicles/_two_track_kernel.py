@@ -14,6 +14,7 @@ forward, y left, z up (ISO 8855); tyre forces in the ISO-W axes of
 from __future__ import annotations
 
 import math
+from typing import NamedTuple
 
 import numpy as np
 from numba import njit
@@ -30,18 +31,82 @@ from chassis_lib.vehicles.powertrain import force_limits_core, powertrain_step_c
 
 GRAVITY = 9.80665
 
-# --- scalar parameters P[...] --------------------------------------------------------------
-(P_MASS, P_SPRUNG, P_IZ, P_IX, P_IY, P_HS, P_CARB, P_RHO, P_DRAG_AREA, P_LIFT_F, P_LIFT_R,
- P_RATIO, P_ACK, P_TRACK_F, P_WHEELBASE, P_KT, P_R0, P_PRESSURE, P_KVLOW, P_VXLOW,
- P_OMEGA_B, P_F_COAST, P_BRAKE_GAIN, P_KP_V, P_KI_V, P_KP_R, P_KI_R, P_K_FF, P_MAX_SW,
- P_DS_LOSS_SCALE, P_BRAKE_DRAG_ON, P_DAMPER_RECUP, P_LOSSES, P_MODE, P_DT_IN, P_N_IN,
- P_ROAD_DX, P_ROAD_N, P_ROLL_GUESS, P_EPS_ON, P_PITCH0, P_HOLD_PRESSURE,
- P_SIZE) = range(43)  # fmt: skip
+# --- the parameters, as named structures (built by chassis_lib.vehicles.two_track._pack) ---
 
-# --- per-wheel parameters W[i, ...] --------------------------------------------------------
-(W_X, W_Y, W_SIDE, W_MASS, W_K, W_COMP, W_REB, W_CX, W_CY, W_TOE0, W_CAMBER0, W_TOE_GRAD,
- W_CAMBER_GRAD, W_CTOE_FY, W_CTOE_FX, W_BRAKE_SHARE, W_DRIVEN, W_F0, W_ZW0, W_RADIUS,
- W_J, W_SIZE) = range(22)  # fmt: skip
+
+class KernelParameters(NamedTuple):
+    """The vehicle's scalar parameters in the compiled loop (SI; flags as 0.0/1.0)."""
+
+    mass: float  # total mass m [kg]
+    sprung: float  # sprung mass [kg]
+    iz: float  # yaw inertia [kg m^2]
+    ix: float  # roll inertia of the sprung mass [kg m^2]
+    iy: float  # pitch inertia of the sprung mass [kg m^2]
+    hs: float  # centre-of-gravity height of the sprung mass [m]
+    carb: float  # anti-roll bar rate, front [N/m]
+    rho: float  # air density [kg/m^3]
+    drag_area: float  # c_w A [m^2]
+    lift_f: float  # front lift c_zF A [m^2]
+    lift_r: float  # rear lift c_zR A [m^2]
+    ratio: float  # steering ratio [-]
+    ack: float  # Ackermann share [-]
+    track_f: float  # front track [m]
+    wheelbase: float  # wheelbase l [m]
+    kt: float  # tyre vertical stiffness [N/m]
+    r0: float  # unloaded tyre radius [m]
+    pressure: float  # inflation pressure [Pa]
+    kvlow: float  # low-speed damping of the transient slips [-]
+    vxlow: float  # the tyre's VXLOW [m/s]
+    omega_b: float  # wheel speed over which the brake torque builds up [rad/s]
+    f_coast: float  # largest retarding force while coasting [N]
+    brake_gain: float  # brake torque per line pressure [N m/Pa]
+    kp_v: float  # speed controller, proportional [N s/m] (DriverGains x mass)
+    ki_v: float  # speed controller, integral [N/m] (DriverGains x mass)
+    kp_r: float  # yaw-rate controller, proportional [s]
+    ki_r: float  # yaw-rate controller, integral [-]
+    k_ff: float  # understeer gradient of the steering feed-forward [s^2/m]
+    max_sw: float  # largest steering-wheel angle [rad]
+    ds_loss_scale: float  # factor on the drive-shaft losses [-]
+    brake_drag_on: float  # 1.0: caliper drag on
+    damper_recup: float  # share of the damper work recovered [-]
+    losses: float  # 1.0: the loss sub-models on
+    mode: float  # 0.0: follow a yaw-rate trace, 1.0: steering-wheel angle
+    dt_in: float  # sample interval of the input traces [s]
+    n_in: float  # number of input samples
+    road_dx: float  # road grid spacing [m]
+    road_n: float  # number of road samples
+    roll_guess: float  # rolling resistance guessed by the driver's feed-forward [N]
+    eps_on: float  # 1.0: power steering on
+    pitch0: float  # static pitch moment of the spring preloads [N m]
+    hold_pressure: float  # brake pressure that holds the vehicle at standstill [Pa]
+
+
+class WheelParameters(NamedTuple):
+    """Per-wheel parameters in the compiled loop: each field holds the four wheels (front
+    left, front right, rear left, rear right) as a float array."""
+
+    x: np.ndarray  # longitudinal position ahead of the centre of gravity [m]
+    y: np.ndarray  # lateral position, left positive [m]
+    side: np.ndarray  # +1 left, -1 right
+    mass: np.ndarray  # unsprung mass [kg]
+    k: np.ndarray  # spring rate [N/m]
+    comp: np.ndarray  # damper compression rate [N s/m]
+    reb: np.ndarray  # damper rebound rate [N s/m]
+    cx: np.ndarray  # anti-dive/anti-squat: contact-point motion per bump travel [-]
+    cy: np.ndarray  # roll-centre support per bump travel [-]
+    toe0: np.ndarray  # static toe-in [rad]
+    camber0: np.ndarray  # static camber [rad]
+    toe_grad: np.ndarray  # toe change per bump travel [rad/m]
+    camber_grad: np.ndarray  # camber change per bump travel [rad/m]
+    ctoe_fy: np.ndarray  # toe compliance, lateral force [rad/N]
+    ctoe_fx: np.ndarray  # toe compliance, longitudinal force [rad/N]
+    brake_share: np.ndarray  # share of the friction-brake force [-]
+    driven: np.ndarray  # 1.0: driven wheel
+    f0: np.ndarray  # static spring preload [N]
+    zw0: np.ndarray  # static wheel-centre height [m]
+    radius: np.ndarray  # static effective rolling radius [m]
+    j: np.ndarray  # spin inertia [kg m^2]
+
 
 # --- body state b[...] ---------------------------------------------------------------------
 (B_X, B_Y, B_PSI, B_U, B_V, B_R, B_P, B_Q, B_PHI, B_THETA, B_Z, B_W, B_DIST, B_IV, B_IR,
@@ -123,13 +188,13 @@ def _solve5(a, b):
 
 
 @njit(cache=True)
-def _mass_matrix(P, phi, theta, out):
+def _mass_matrix(vehicle, phi, theta, out):
     """Configuration-dependent mass matrix of (u, v, r, p, q) from the kinetic energy
     T = 1/2 m_u (u^2+v^2) + 1/2 m_s [(u + r h phi + h q)^2 + (v + r h theta - h p)^2]
     + 1/2 (I_z r^2 + I_x p^2 + I_y q^2)."""
-    m = P[P_MASS]
-    ms = P[P_SPRUNG]
-    h = P[P_HS]
+    m = vehicle.mass
+    ms = vehicle.sprung
+    h = vehicle.hs
     out[:, :] = 0.0
     out[0, 0] = m
     out[1, 1] = m
@@ -137,74 +202,74 @@ def _mass_matrix(P, phi, theta, out):
     out[0, 4] = out[4, 0] = ms * h
     out[1, 2] = out[2, 1] = ms * h * theta
     out[1, 3] = out[3, 1] = -ms * h
-    out[2, 2] = P[P_IZ] + ms * h * h * (phi * phi + theta * theta)
+    out[2, 2] = vehicle.iz + ms * h * h * (phi * phi + theta * theta)
     out[2, 3] = out[3, 2] = -ms * h * h * theta
     out[2, 4] = out[4, 2] = ms * h * h * phi
-    out[3, 3] = P[P_IX] + ms * h * h
-    out[4, 4] = P[P_IY] + ms * h * h
+    out[3, 3] = vehicle.ix + ms * h * h
+    out[4, 4] = vehicle.iy + ms * h * h
 
 
 @njit(cache=True)
-def _kinetic(P, W, b, ws, mm):
+def _kinetic(vehicle, wheels, b, ws, mm):
     """Kinetic energy [J]: body (from the mass matrix), heave, wheel hop and wheel spin."""
-    _mass_matrix(P, b[B_PHI], b[B_THETA], mm)
+    _mass_matrix(vehicle, b[B_PHI], b[B_THETA], mm)
     w0, w1, w2, w3, w4 = b[B_U], b[B_V], b[B_R], b[B_P], b[B_Q]
     vec = (w0, w1, w2, w3, w4)
     t = 0.0
     for i in range(5):
         for j in range(5):
             t += 0.5 * vec[i] * mm[i, j] * vec[j]
-    t += 0.5 * P[P_SPRUNG] * b[B_W] ** 2
+    t += 0.5 * vehicle.sprung * b[B_W] ** 2
     for i in range(4):
-        t += 0.5 * W[i, W_MASS] * ws[i, S_VW] ** 2 + 0.5 * W[i, W_J] * ws[i, S_OM] ** 2
+        t += 0.5 * wheels.mass[i] * ws[i, S_VW] ** 2 + 0.5 * wheels.j[i] * ws[i, S_OM] ** 2
     return t
 
 
 @njit(cache=True)
-def _potential(P, W, b, ws, zr):
+def _potential(vehicle, wheels, b, ws, zr):
     """Potential energy [J]: springs (with their static preload), anti-roll bar, tyres,
     gravity (heave, wheels, and the roll and pitch of the sprung mass about the ground)."""
     v = 0.0
     trav = np.empty(4)
     for i in range(4):
-        zb = b[B_Z] - W[i, W_X] * b[B_THETA] + W[i, W_Y] * b[B_PHI]
-        trav[i] = (ws[i, S_ZW] - W[i, W_ZW0]) - zb
-        v += 0.5 * W[i, W_K] * trav[i] ** 2 + W[i, W_F0] * trav[i]
-        defl = P[P_R0] - (ws[i, S_ZW] - zr[i])
+        zb = b[B_Z] - wheels.x[i] * b[B_THETA] + wheels.y[i] * b[B_PHI]
+        trav[i] = (ws[i, S_ZW] - wheels.zw0[i]) - zb
+        v += 0.5 * wheels.k[i] * trav[i] ** 2 + wheels.f0[i] * trav[i]
+        defl = vehicle.r0 - (ws[i, S_ZW] - zr[i])
         if defl > 0.0:
-            v += 0.5 * P[P_KT] * defl * defl
-        v += W[i, W_MASS] * GRAVITY * ws[i, S_ZW]
-    v += 0.5 * P[P_CARB] * (trav[0] - trav[1]) ** 2
-    h = P[P_HS]
-    ms = P[P_SPRUNG]
+            v += 0.5 * vehicle.kt * defl * defl
+        v += wheels.mass[i] * GRAVITY * ws[i, S_ZW]
+    v += 0.5 * vehicle.carb * (trav[0] - trav[1]) ** 2
+    h = vehicle.hs
+    ms = vehicle.sprung
     v += ms * GRAVITY * b[B_Z]
     v += ms * GRAVITY * h * (math.cos(b[B_PHI]) - 1.0 + math.cos(b[B_THETA]) - 1.0)
-    v -= P[P_PITCH0] * b[B_THETA]  # the sprung weight ahead of the reference point
+    v -= vehicle.pitch0 * b[B_THETA]  # the sprung weight ahead of the reference point
     return v
 
 
 @njit(cache=True)
-def _steer_map(P, sw):
+def _steer_map(vehicle, sw):
     """Road-wheel steer angles of the front wheels [rad] from the steering-wheel angle:
     mean ratio i_s, with a share of Ackermann (inner wheel more)."""
-    mean = sw / P[P_RATIO]
+    mean = sw / vehicle.ratio
     # Ackermann difference for the mean angle: delta_in - delta_out = s delta^2 / l
-    diff = P[P_ACK] * P[P_TRACK_F] * mean * abs(mean) / P[P_WHEELBASE]
+    diff = vehicle.ack * vehicle.track_f * mean * abs(mean) / vehicle.wheelbase
     return mean + 0.5 * diff, mean - 0.5 * diff  # left, right (left is inner in a left turn)
 
 
 @njit(cache=True)
-def _wheel_plane_velocity(W, i, u, v, r, travel_rate, cd, sd):
+def _wheel_plane_velocity(wheels, i, u, v, r, travel_rate, cd, sd):
     """Velocity of wheel i's contact point in its wheel plane [m/s], (along, across):
     the body's motion at the contact point plus the kinematic support's motion per travel
     rate, turned by the wheel's steer angle (cosine ``cd``, sine ``sd``)."""
-    vcx = u - r * W[i, W_Y] + W[i, W_CX] * travel_rate
-    vcy = v + r * W[i, W_X] + W[i, W_CY] * travel_rate
+    vcx = u - r * wheels.y[i] + wheels.cx[i] * travel_rate
+    vcy = v + r * wheels.x[i] + wheels.cy[i] * travel_rate
     return vcx * cd + vcy * sd, -vcx * sd + vcy * cd
 
 
 @njit(cache=True)
-def run(P, W, tyre, bearing, tripod, ball, shaft, brake, disc, eps, pt, road_l, road_r,
+def run(vehicle, wheels, tyre, bearing, tripod, ball, shaft, brake, disc, eps, pt, road_l, road_r,
         v_ref, a_ref, lat_ref, b, ws, bs, step_start, step_stop, dt, record_every, rec, rec_w,
         led):  # fmt: skip
     """Advance the state ``b``, ``ws``, ``bs`` over the steps ``step_start <= k <
@@ -260,13 +325,13 @@ def run(P, W, tyre, bearing, tripod, ball, shaft, brake, disc, eps, pt, road_l, 
     sin_d = np.empty(4)
     psi_pts = np.empty(3)
     offsets = np.empty(3)
-    n_in = int(P[P_N_IN])
-    dt_in = P[P_DT_IN]
-    road_n = int(P[P_ROAD_N])
-    road_dx = P[P_ROAD_DX]
-    ms = P[P_SPRUNG]
-    h = P[P_HS]
-    losses = P[P_LOSSES] != 0.0
+    n_in = int(vehicle.n_in)
+    dt_in = vehicle.dt_in
+    road_n = int(vehicle.road_n)
+    road_dx = vehicle.road_dx
+    ms = vehicle.sprung
+    h = vehicle.hs
+    losses = vehicle.losses != 0.0
     r_eff_brake = disc[0]
     caliper_angle = disc[1]
     half_arc = 0.5 * disc[2]
@@ -287,7 +352,7 @@ def run(P, W, tyre, bearing, tripod, ball, shaft, brake, disc, eps, pt, road_l, 
 
         # --- standstill: the vehicle is held; its remaining motion goes to the brakes --
         if vr <= 1e-6 and abs(u) < 0.3 and ar <= 0.0:
-            e_before = _kinetic(P, W, b, ws, mm)
+            e_before = _kinetic(vehicle, wheels, b, ws, mm)
             b[B_U] = 0.0
             b[B_V] = 0.0
             b[B_R] = 0.0
@@ -297,7 +362,7 @@ def run(P, W, tyre, bearing, tripod, ball, shaft, brake, disc, eps, pt, road_l, 
                 ws[i, S_OM] = 0.0
                 ws[i, S_DU] = 0.0
                 ws[i, S_DV] = 0.0
-            led[row, E_BRAKES] += e_before - _kinetic(P, W, b, ws, mm)
+            led[row, E_BRAKES] += e_before - _kinetic(vehicle, wheels, b, ws, mm)
             u = 0.0
             v = 0.0
             r = 0.0
@@ -308,59 +373,59 @@ def run(P, W, tyre, bearing, tripod, ball, shaft, brake, disc, eps, pt, road_l, 
 
         # --- road under the four contact points ------------------------------------------
         for i in range(4):
-            track = road_l if W[i, W_SIDE] > 0.0 else road_r
-            zr[i], slope[i] = _road(track, b[B_DIST] + W[i, W_X], road_dx, road_n)
+            track = road_l if wheels.side[i] > 0.0 else road_r
+            zr[i], slope[i] = _road(track, b[B_DIST] + wheels.x[i], road_dx, road_n)
 
         # --- suspension ----------------------------------------------------------------
         for i in range(4):
-            zb = b[B_Z] - W[i, W_X] * theta + W[i, W_Y] * phi
-            zb_rate = b[B_W] - W[i, W_X] * q + W[i, W_Y] * p
-            trav[i] = (ws[i, S_ZW] - W[i, W_ZW0]) - zb
+            zb = b[B_Z] - wheels.x[i] * theta + wheels.y[i] * phi
+            zb_rate = b[B_W] - wheels.x[i] * q + wheels.y[i] * p
+            trav[i] = (ws[i, S_ZW] - wheels.zw0[i]) - zb
             trav_rate[i] = ws[i, S_VW] - zb_rate
-            fsusp[i] = W[i, W_F0] + W[i, W_K] * trav[i]
-            fdamp[i] = damper_force_core(trav_rate[i], W[i, W_COMP], W[i, W_REB])
-            defl = P[P_R0] - (ws[i, S_ZW] - zr[i])
-            fz[i] = P[P_KT] * defl if defl > 0.0 else 0.0
-        f_arb = P[P_CARB] * (trav[0] - trav[1])
+            fsusp[i] = wheels.f0[i] + wheels.k[i] * trav[i]
+            fdamp[i] = damper_force_core(trav_rate[i], wheels.comp[i], wheels.reb[i])
+            defl = vehicle.r0 - (ws[i, S_ZW] - zr[i])
+            fz[i] = vehicle.kt * defl if defl > 0.0 else 0.0
+        f_arb = vehicle.carb * (trav[0] - trav[1])
         fsusp[0] += f_arb
         fsusp[1] -= f_arb
 
         # --- driver: speed and yaw-rate (or steering-wheel) control, Section 3.3 --------
         speed_err = vr - u
-        drag = 0.5 * P[P_RHO] * P[P_DRAG_AREA] * u * abs(u)
-        f_req = P[P_MASS] * ar + drag + P[P_ROLL_GUESS] + P[P_KP_V] * speed_err
-        f_req += P[P_KI_V] * b[B_IV]
+        drag = 0.5 * vehicle.rho * vehicle.drag_area * u * abs(u)
+        f_req = vehicle.mass * ar + drag + vehicle.roll_guess + vehicle.kp_v * speed_err
+        f_req += vehicle.ki_v * b[B_IV]
         if not parked:
             b[B_IV] += speed_err * dt
-        if P[P_MODE] == 0.0:  # follow a yaw-rate trace
+        if vehicle.mode == 0.0:  # follow a yaw-rate trace
             u_c = max(abs(u), 1.0)
-            ff = (P[P_WHEELBASE] + P[P_K_FF] * u_c * u_c) * lr / u_c
+            ff = (vehicle.wheelbase + vehicle.k_ff * u_c * u_c) * lr / u_c
             yaw_err = lr - r
-            sw = P[P_RATIO] * (ff + P[P_KP_R] * yaw_err + P[P_KI_R] * b[B_IR])
+            sw = vehicle.ratio * (ff + vehicle.kp_r * yaw_err + vehicle.ki_r * b[B_IR])
             if not parked:
                 b[B_IR] += yaw_err * dt
         else:  # open-loop steering-wheel angle
             sw = lr
-        sw = min(max(sw, -P[P_MAX_SW]), P[P_MAX_SW])
+        sw = min(max(sw, -vehicle.max_sw), vehicle.max_sw)
         sw_rate = (sw - b[B_SW]) / dt if b[B_TIME] > 0.0 else 0.0
         b[B_SW] = sw
-        d_left, d_right = _steer_map(P, sw)
+        d_left, d_right = _steer_map(vehicle, sw)
         # the motor drives and recuperates within its envelope (and, recuperating, within
         # the rear axle's share of the ideal braking distribution); the friction brakes
         # take the rest of a deceleration
         f_drive_max, f_regen_max = force_limits_core(
-            u, W[2, W_RADIUS], -f_req / P[P_MASS], P[P_MASS], pt
+            u, wheels.radius[2], -f_req / vehicle.mass, vehicle.mass, pt
         )
         drive_total = 0.0
         brake_force = 0.0
         if f_req >= 0.0:
-            drive_total = min(f_req, f_drive_max) * W[2, W_RADIUS]
+            drive_total = min(f_req, f_drive_max) * wheels.radius[2]
             if f_req > f_drive_max and speed_err > 0.0 and not parked:
                 b[B_IV] -= speed_err * dt  # anti-windup at the motor's limit
         elif -f_req <= f_regen_max:
-            drive_total = f_req * W[2, W_RADIUS]
+            drive_total = f_req * wheels.radius[2]
         else:
-            drive_total = -f_regen_max * W[2, W_RADIUS]
+            drive_total = -f_regen_max * wheels.radius[2]
             brake_force = -f_req - f_regen_max
         if parked:
             drive_total = 0.0
@@ -375,14 +440,14 @@ def run(P, W, tyre, bearing, tripod, ball, shaft, brake, disc, eps, pt, road_l, 
                 steer = d_right
             # toe-in is positive on either side; as a steer angle (positive to the left) it
             # is -toe on a left wheel and +toe on a right one
-            toe = W[i, W_TOE0] + W[i, W_TOE_GRAD] * trav[i]
-            toe += W[i, W_CTOE_FY] * ws[i, S_FY]  # S_FY is already outboard positive
-            toe += W[i, W_CTOE_FX] * ws[i, S_FX]
-            delta[i] = steer - W[i, W_SIDE] * toe
+            toe = wheels.toe0[i] + wheels.toe_grad[i] * trav[i]
+            toe += wheels.ctoe_fy[i] * ws[i, S_FY]  # S_FY is already outboard positive
+            toe += wheels.ctoe_fx[i] * ws[i, S_FX]
+            delta[i] = steer - wheels.side[i] * toe
             ddelta[i] = (delta[i] - ws[i, S_DELTA]) / dt if b[B_TIME] > 0.0 else 0.0
             ws[i, S_DELTA] = delta[i]
-            gamma_geo = W[i, W_CAMBER0] + W[i, W_CAMBER_GRAD] * trav[i]
-            gamma_iso[i] = -W[i, W_SIDE] * gamma_geo  # ISO-W inclination (top to the right +)
+            gamma_geo = wheels.camber0[i] + wheels.camber_grad[i] * trav[i]
+            gamma_iso[i] = -wheels.side[i] * gamma_geo  # ISO-W inclination (top to the right +)
 
         # --- tyres: transient slips (relaxation lengths) and the Magic Formula ----------
         for i in range(4):
@@ -390,17 +455,17 @@ def run(P, W, tyre, bearing, tripod, ball, shaft, brake, disc, eps, pt, road_l, 
             sin_d[i] = math.sin(delta[i])
             cd = cos_d[i]
             sd = sin_d[i]
-            vxw, vyw = _wheel_plane_velocity(W, i, u, v, r, trav_rate[i], cd, sd)
-            vsx = vxw - W[i, W_RADIUS] * ws[i, S_OM]
+            vxw, vyw = _wheel_plane_velocity(wheels, i, u, v, r, trav_rate[i], cd, sd)
+            vsx = vxw - wheels.radius[i] * ws[i, S_OM]
             vsy = vyw
             sig_k, sig_a = relaxation_length(
-                tyre, fz[i], gamma_iso[i], P[P_PRESSURE], ws[i, S_KXK], ws[i, S_KYA], True
+                tyre, fz[i], gamma_iso[i], vehicle.pressure, ws[i, S_KXK], ws[i, S_KYA], True
             )
             sig_k = max(sig_k, 1e-3)
             sig_a = max(sig_a, 1e-3)
             kappa, alpha = transient_slip(
                 ws[i, S_DU], ws[i, S_DV], vsx, vsy, vxw, sig_k, sig_a,
-                ws[i, S_KXK], ws[i, S_KYA], P[P_KVLOW], P[P_VXLOW],
+                ws[i, S_KXK], ws[i, S_KYA], vehicle.kvlow, vehicle.vxlow,
             )  # fmt: skip
             alpha = min(max(alpha, -1.5), 1.5)
             # the transient slips already carry the low-speed behaviour: the steady-state
@@ -409,13 +474,13 @@ def run(P, W, tyre, bearing, tripod, ball, shaft, brake, disc, eps, pt, road_l, 
             # to vanish with the wheel speed (tanh over 0.1 m/s of rim speed). The transient
             # slips carry their sign (kappa > 0 drives), so the speed passed is positive:
             # MFeval's reverse-driving convention (Fx flipped for Vx < 0) must not apply
-            vx_mf = max(abs(vxw), P[P_VXLOW])
-            res = steady_state(tyre, fz[i], kappa, alpha, gamma_iso[i], vx_mf, P[P_PRESSURE],
+            vx_mf = max(abs(vxw), vehicle.vxlow)
+            res = steady_state(tyre, fz[i], kappa, alpha, gamma_iso[i], vx_mf, vehicle.pressure,
                                False, True)  # fmt: skip
             fxw[i] = res[0]
             fyw[i] = res[1]
             mxw[i] = res[2]
-            rim = W[i, W_RADIUS] * ws[i, S_OM]
+            rim = wheels.radius[i] * ws[i, S_OM]
             myw[i] = -abs(res[3]) * math.tanh(rim / 0.1) if losses else 0.0
             mzw[i] = res[4]
             if abs(res[10]) > 1.0:
@@ -434,49 +499,50 @@ def run(P, W, tyre, bearing, tripod, ball, shaft, brake, disc, eps, pt, road_l, 
             fxb[i] = fxw[i] * cd - fyw[i] * sd
             fyb[i] = fxw[i] * sd + fyw[i] * cd
             ws[i, S_FX] = fxw[i]
-            ws[i, S_FY] = fyw[i] * W[i, W_SIDE]  # outboard positive, for the compliance
+            ws[i, S_FY] = fyw[i] * wheels.side[i]  # outboard positive, for the compliance
             # kinematic support (anti-dive/squat, roll centre) and the toe and camber
             # curves: the generalised force of the tyre on the wheel travel
-            qd[i] = W[i, W_CX] * fxb[i] + W[i, W_CY] * fyb[i]
-            qd[i] += mzw[i] * (-W[i, W_SIDE] * W[i, W_TOE_GRAD])
-            qd[i] += mxw[i] * (-W[i, W_SIDE] * W[i, W_CAMBER_GRAD])
+            qd[i] = wheels.cx[i] * fxb[i] + wheels.cy[i] * fyb[i]
+            qd[i] += mzw[i] * (-wheels.side[i] * wheels.toe_grad[i])
+            qd[i] += mxw[i] * (-wheels.side[i] * wheels.camber_grad[i])
 
         # --- drivetrain, brakes, bearings, caliper drag --------------------------------
         for i in range(4):
             om = ws[i, S_OM]
             t_shaft[i] = 0.0
             t_wheel[i] = 0.0
-            if W[i, W_DRIVEN] > 0.0:
+            if wheels.driven[i] > 0.0:
                 t_shaft[i] = 0.5 * drive_total
                 if losses:
                     # left-wheel frame of Eqs. (11)-(12); a right wheel is its mirror image
                     inner, outer = articulation_core(
                         shaft[0], shaft[1], shaft[2], 0.0, 0.0, trav[i],
-                        -W[i, W_SIDE] * delta[i], W[i, W_CAMBER0] + W[i, W_CAMBER_GRAD] * trav[i],
+                        -wheels.side[i] * delta[i],
+                        wheels.camber0[i] + wheels.camber_grad[i] * trav[i],
                     )  # fmt: skip
                     tw, _ = drive_shaft_core(t_shaft[i], om, inner, outer, tripod, ball)
-                    t_wheel[i] = t_shaft[i] - P[P_DS_LOSS_SCALE] * (t_shaft[i] - tw)
+                    t_wheel[i] = t_shaft[i] - vehicle.ds_loss_scale * (t_shaft[i] - tw)
                 else:
                     t_wheel[i] = t_shaft[i]
-            tb = brake_force * W[i, W_BRAKE_SHARE] * W[i, W_RADIUS]
-            press[i] = tb / P[P_BRAKE_GAIN]
+            tb = brake_force * wheels.brake_share[i] * wheels.radius[i]
+            press[i] = tb / vehicle.brake_gain
             t_brake[i] = tb
-            sgn = math.tanh(om / P[P_OMEGA_B])
+            sgn = math.tanh(om / vehicle.omega_b)
             t_bear[i] = 0.0
             t_drag[i] = 0.0
             if losses:
                 # caliper force on the disc while braking (bearing loads), hub frame
                 fbx = -tb / r_eff_brake * math.sin(caliper_angle)
                 fbz = tb / r_eff_brake * math.cos(caliper_angle)
-                side = W[i, W_SIDE]
-                gamma_geo = W[i, W_CAMBER0] + W[i, W_CAMBER_GRAD] * trav[i]
+                side = wheels.side[i]
+                gamma_geo = wheels.camber0[i] + wheels.camber_grad[i] * trav[i]
                 t_bear[i] = bearing_drag_core(
                     fxw[i], side * fyw[i], fz[i], side * mxw[i], side * mzw[i], gamma_geo,
                     fbx, fbz, bearing,
                 )  # fmt: skip
-                if P[P_BRAKE_DRAG_ON] != 0.0:
+                if vehicle.brake_drag_on != 0.0:
                     if parked:  # the driver holds the car on the brake pedal
-                        ws[i, S_PEAK] = max(ws[i, S_PEAK], P[P_HOLD_PRESSURE])
+                        ws[i, S_PEAK] = max(ws[i, S_PEAK], vehicle.hold_pressure)
                     elif tb > 0.0:
                         ws[i, S_PEAK] = max(ws[i, S_PEAK], press[i])
                     else:
@@ -507,9 +573,9 @@ def run(P, W, tyre, bearing, tripod, ball, shaft, brake, disc, eps, pt, road_l, 
             t_brake[i] *= sgn
 
         # --- body: generalised forces and the 5x5 momentum balance ----------------------
-        # lift on the body at the axles, F = 1/2 rho (c_z A) u^2 (P holds c_z A)
-        f_lift_f = 0.5 * P[P_RHO] * P[P_LIFT_F] * u * u
-        f_lift_r = 0.5 * P[P_RHO] * P[P_LIFT_R] * u * u
+        # lift on the body at the axles, F = 1/2 rho (c_z A) u^2 (lift_f and lift_r hold c_z A)
+        f_lift_f = 0.5 * vehicle.rho * vehicle.lift_f * u * u
+        f_lift_r = 0.5 * vehicle.rho * vehicle.lift_r * u * u
         fx_tot = -drag
         fy_tot = 0.0
         mz_tot = 0.0
@@ -524,17 +590,19 @@ def run(P, W, tyre, bearing, tripod, ball, shaft, brake, disc, eps, pt, road_l, 
             fslope = -fz[i] * slope[i]
             fx_tot += fxb[i] + fslope
             fy_tot += fyb[i]
-            mz_tot += W[i, W_X] * fyb[i] - W[i, W_Y] * fxb[i] + mzw[i]
+            mz_tot += wheels.x[i] * fyb[i] - wheels.y[i] * fxb[i] + mzw[i]
         q_z = -ms * GRAVITY + f_lift_f + f_lift_r
         q_phi = ms * GRAVITY * h * math.sin(phi)
-        q_theta = ms * GRAVITY * h * math.sin(theta) - (W[0, W_X] * f_lift_f + W[2, W_X] * f_lift_r)
-        q_theta += P[P_PITCH0]
+        q_theta = ms * GRAVITY * h * math.sin(theta) - (
+            wheels.x[0] * f_lift_f + wheels.x[2] * f_lift_r
+        )
+        q_theta += vehicle.pitch0
         for i in range(4):
             fb = fsusp[i] + fdamp[i] - qd[i]
             q_z += fb
-            q_phi += W[i, W_Y] * fb
-            q_theta -= W[i, W_X] * fb
-        _mass_matrix(P, phi, theta, mm)
+            q_phi += wheels.y[i] * fb
+            q_theta -= wheels.x[i] * fb
+        _mass_matrix(vehicle, phi, theta, mm)
         pu = mm[0, 0] * u + mm[0, 2] * r + mm[0, 4] * q
         pv = mm[1, 1] * v + mm[1, 2] * r + mm[1, 3] * p
         big_a = u + r * h * phi + h * q
@@ -573,18 +641,18 @@ def run(P, W, tyre, bearing, tripod, ball, shaft, brake, disc, eps, pt, road_l, 
         for i in range(4):
             om_old[i] = ws[i, S_OM]
             vw_old[i] = ws[i, S_VW]
-            fw = fz[i] - (fsusp[i] + fdamp[i]) + qd[i] - W[i, W_MASS] * GRAVITY
-            ws[i, S_VW] += fw / W[i, W_MASS] * dt
+            fw = fz[i] - (fsusp[i] + fdamp[i]) + qd[i] - wheels.mass[i] * GRAVITY
+            ws[i, S_VW] += fw / wheels.mass[i] * dt
             if not parked:
                 spin = (
                     t_wheel[i]
                     - t_brake[i]
                     - t_bear[i]
                     - t_drag[i]
-                    - W[i, W_RADIUS] * fxw[i]
+                    - wheels.radius[i] * fxw[i]
                     + myw[i]
                 )
-                ws[i, S_OM] += spin / W[i, W_J] * dt
+                ws[i, S_OM] += spin / wheels.j[i] * dt
         b[B_U] = u_new
         b[B_V] = v_new
         b[B_R] = r_new
@@ -609,12 +677,12 @@ def run(P, W, tyre, bearing, tripod, ball, shaft, brake, disc, eps, pt, road_l, 
         # explicit Euler, which grows at low speed (little relaxation damping)
         if not parked:
             for i in range(4):
-                zb_rate = w_new - W[i, W_X] * q_new + W[i, W_Y] * p_new
+                zb_rate = w_new - wheels.x[i] * q_new + wheels.y[i] * p_new
                 tr_rate = ws[i, S_VW] - zb_rate
                 vxw, vyw = _wheel_plane_velocity(
-                    W, i, u_new, v_new, r_new, tr_rate, cos_d[i], sin_d[i]
+                    wheels, i, u_new, v_new, r_new, tr_rate, cos_d[i], sin_d[i]
                 )
-                vsx = vxw - W[i, W_RADIUS] * ws[i, S_OM]
+                vsx = vxw - wheels.radius[i] * ws[i, S_OM]
                 ws[i, S_DU], ws[i, S_DV] = relaxation_step(
                     ws[i, S_DU], ws[i, S_DV], vsx, vyw, vxw, sig_kappa[i], sig_alpha[i], dt
                 )
@@ -640,33 +708,33 @@ def run(P, W, tyre, bearing, tripod, ball, shaft, brake, disc, eps, pt, road_l, 
         e_damp = 0.0
         for i in range(4):
             oma = 0.5 * (om_old[i] + ws[i, S_OM])
-            zb_rate = wa - W[i, W_X] * qa + W[i, W_Y] * pa
+            zb_rate = wa - wheels.x[i] * qa + wheels.y[i] * pa
             tr_rate = 0.5 * (vw_old[i] + ws[i, S_VW]) - zb_rate
-            vxw, vyw = _wheel_plane_velocity(W, i, ua, va, ra, tr_rate, cos_d[i], sin_d[i])
+            vxw, vyw = _wheel_plane_velocity(wheels, i, ua, va, ra, tr_rate, cos_d[i], sin_d[i])
             e_drive += t_shaft[i] * oma
             e_ds += (t_shaft[i] - t_wheel[i]) * oma
             e_br += t_brake[i] * oma
             e_bear += t_bear[i] * oma
             e_drag += t_drag[i] * oma
             e_roll += -myw[i] * oma
-            e_long += -fxw[i] * (vxw - W[i, W_RADIUS] * oma)
+            e_long += -fxw[i] * (vxw - wheels.radius[i] * oma)
             e_lat += -fyw[i] * vyw - mzw[i] * ra
             # ddelta is the whole toe rate; the kinematic part of it is paid by the wheel
             # travel (qd), the rest (steering and compliance) is work from outside
-            toe_kin = -W[i, W_SIDE] * W[i, W_TOE_GRAD] * tr_rate
+            toe_kin = -wheels.side[i] * wheels.toe_grad[i] * tr_rate
             e_toe += -mzw[i] * ddelta[i]
             e_steer += -mzw[i] * (ddelta[i] - toe_kin)
-            e_camber += -mxw[i] * (-W[i, W_SIDE] * W[i, W_CAMBER_GRAD] * tr_rate)
+            e_camber += -mxw[i] * (-wheels.side[i] * wheels.camber_grad[i] * tr_rate)
             e_damp += fdamp[i] * tr_rate
         # the slope forces need no channel: their power -Fz slope u is the rate at which
         # the rising road stores energy in the tyres, both inside the mechanical balance
         eps_loss = 0.0
-        if losses and P[P_EPS_ON] != 0.0:
-            column_torque = -(mzw[0] + mzw[1]) / P[P_RATIO]
+        if losses and vehicle.eps_on != 0.0:
+            column_torque = -(mzw[0] + mzw[1]) / vehicle.ratio
             eps_loss = power_steering_loss_core(column_torque, sw_rate, eps)
         e_aero = drag * ua - (f_lift_f + f_lift_r) * wa
-        e_aero += (W[0, W_X] * f_lift_f + W[2, W_X] * f_lift_r) * qa
-        recup = P[P_DAMPER_RECUP] * e_damp
+        e_aero += (wheels.x[0] * f_lift_f + wheels.x[2] * f_lift_r) * qa
+        recup = vehicle.damper_recup * e_damp
         # powertrain upstream of the differential outputs (not part of the mechanical
         # balance): from the same power at the outputs, so battery = drive + losses exactly
         om_diff = 0.25 * (om_old[2] + ws[2, S_OM] + om_old[3] + ws[3, S_OM])
@@ -735,10 +803,10 @@ def run(P, W, tyre, bearing, tripod, ball, shaft, brake, disc, eps, pt, road_l, 
             return STATUS_UNSTABLE, step
         if (step + 1) % record_every == 0:
             for i in range(4):
-                track = road_l if W[i, W_SIDE] > 0.0 else road_r
-                zr[i], _ = _road(track, b[B_DIST] + W[i, W_X], road_dx, road_n)
-            led[row, E_KINETIC] = _kinetic(P, W, b, ws, mm)
-            led[row, E_POTENTIAL] = _potential(P, W, b, ws, zr)
+                track = road_l if wheels.side[i] > 0.0 else road_r
+                zr[i], _ = _road(track, b[B_DIST] + wheels.x[i], road_dx, road_n)
+            led[row, E_KINETIC] = _kinetic(vehicle, wheels, b, ws, mm)
+            led[row, E_POTENTIAL] = _potential(vehicle, wheels, b, ws, zr)
             for k in range(R_SIZE):
                 rec[row, k] /= record_every
             for i in range(4):

@@ -512,8 +512,8 @@ def load_vehicle(name: str = "visio_m") -> TwoTrackVehicle:
 
 @dataclass(frozen=True)
 class _Packed:
-    P: np.ndarray
-    W: np.ndarray
+    scalars: K.KernelParameters
+    wheels: K.WheelParameters
     tyre: MFCoefficients
     bearing: np.ndarray
     tripod: np.ndarray
@@ -555,90 +555,90 @@ def _pack(vehicle: TwoTrackVehicle, *, losses: bool, mode: int, dt_in: float, n_
     fz0 = f0 + mu * STANDARD_GRAVITY
     zw0 = r0 - fz0 / kt
     h_s = (m * main.cog_height - float(np.sum(mu * zw0))) / m_s
-    W = np.zeros((4, K.W_SIZE))
+    wheels = {name: np.zeros(4) for name in K.WheelParameters._fields}
     front = np.array([True, True, False, False])
     side = np.array([1.0, -1.0, 1.0, -1.0])
     track = np.where(front, main.track_front, main.track_rear)
     h_rc = np.where(front, ch.roll_centre_height_front, ch.roll_centre_height_rear)
-    W[:, K.W_X] = np.where(front, a, -b)
-    W[:, K.W_Y] = side * track / 2
-    W[:, K.W_SIDE] = side
-    W[:, K.W_MASS] = mu
-    W[:, K.W_K] = np.where(front, main.spring_rate_front, main.spring_rate_rear)
-    W[:, K.W_COMP] = vehicle.damper.compression_rate
-    W[:, K.W_REB] = vehicle.damper.rebound_rate
-    W[:, K.W_CX] = np.where(front, ch.anti_dive_front, -ch.anti_squat_rear)
-    W[:, K.W_CY] = side * 2.0 * h_rc / track
-    W[:, K.W_TOE0] = np.where(front, ch.static_toe_front, ch.static_toe_rear)
-    W[:, K.W_CAMBER0] = np.where(front, ch.static_camber_front, ch.static_camber_rear)
-    W[:, K.W_TOE_GRAD] = np.where(front, ch.toe_gradient_front, ch.toe_gradient_rear)
-    W[:, K.W_CAMBER_GRAD] = np.where(front, ch.camber_gradient_front, ch.camber_gradient_rear)
+    wheels["x"][:] = np.where(front, a, -b)
+    wheels["y"][:] = side * track / 2
+    wheels["side"][:] = side
+    wheels["mass"][:] = mu
+    wheels["k"][:] = np.where(front, main.spring_rate_front, main.spring_rate_rear)
+    wheels["comp"][:] = vehicle.damper.compression_rate
+    wheels["reb"][:] = vehicle.damper.rebound_rate
+    wheels["cx"][:] = np.where(front, ch.anti_dive_front, -ch.anti_squat_rear)
+    wheels["cy"][:] = side * 2.0 * h_rc / track
+    wheels["toe0"][:] = np.where(front, ch.static_toe_front, ch.static_toe_rear)
+    wheels["camber0"][:] = np.where(front, ch.static_camber_front, ch.static_camber_rear)
+    wheels["toe_grad"][:] = np.where(front, ch.toe_gradient_front, ch.toe_gradient_rear)
+    wheels["camber_grad"][:] = np.where(front, ch.camber_gradient_front, ch.camber_gradient_rear)
     # compliance toe-in per outboard lateral force (understeer: toe-out of the outer front)
     # toe-in = c Fy_outboard: an inboard force toes the outer front wheel out and the outer
     # rear wheel in when the data's (understeering) compliances are positive
-    W[:, K.W_CTOE_FY] = np.where(
+    wheels["ctoe_fy"][:] = np.where(
         front, ch.compliance_toe_lateral_front, -ch.compliance_toe_lateral_rear
     )
-    W[:, K.W_CTOE_FX] = ch.compliance_toe_longitudinal
-    W[:, K.W_BRAKE_SHARE] = np.where(
+    wheels["ctoe_fx"][:] = ch.compliance_toe_longitudinal
+    wheels["brake_share"][:] = np.where(
         front, ch.brake_balance_front / 2, (1.0 - ch.brake_balance_front) / 2
     )
-    W[:, K.W_DRIVEN] = np.where(front, 0.0, 1.0)  # the Visio.M is rear-wheel driven
-    W[:, K.W_F0] = f0
-    W[:, K.W_ZW0] = zw0
+    wheels["driven"][:] = np.where(front, 0.0, 1.0)  # the Visio.M is rear-wheel driven
+    wheels["f0"][:] = f0
+    wheels["zw0"][:] = zw0
     stiff = [_tyre_static(vehicle, load) for load in fz0]
-    W[:, K.W_RADIUS] = [s[0] for s in stiff]
-    W[:, K.W_J] = ch.wheel_inertia
+    wheels["radius"][:] = [s[0] for s in stiff]
+    wheels["j"][:] = ch.wheel_inertia
     kya_f = stiff[0][1]
     kya_r = stiff[2][1]
     # steady-state understeer of the linear single-track model, for the feed-forward
     k_ff = m / l * (b / (2 * abs(kya_f)) - a / (2 * abs(kya_r)))
-    P = np.zeros(K.P_SIZE)
-    P[K.P_MASS] = m
-    P[K.P_SPRUNG] = m_s
-    P[K.P_IZ] = main.yaw_inertia
-    P[K.P_IX] = ch.roll_inertia
-    P[K.P_IY] = ch.pitch_inertia
-    P[K.P_HS] = h_s
-    P[K.P_CARB] = main.anti_roll_bar_rate_front
-    P[K.P_RHO] = ch.air_density
-    P[K.P_DRAG_AREA] = main.drag_area
-    P[K.P_LIFT_F] = ch.lift_coefficient_front * main.frontal_area
-    P[K.P_LIFT_R] = ch.lift_coefficient_rear * main.frontal_area
-    P[K.P_RATIO] = ch.steering_ratio
-    P[K.P_ACK] = ch.ackermann_share
-    P[K.P_TRACK_F] = main.track_front
-    P[K.P_WHEELBASE] = l
-    P[K.P_KT] = kt
-    P[K.P_R0] = r0
-    P[K.P_PRESSURE] = tyre.inflation_pressure
-    P[K.P_KVLOW] = ch.low_speed_damping
-    P[K.P_VXLOW] = tyre.parameters["VXLOW"]
-    P[K.P_OMEGA_B] = ch.brake_torque_smoothing
-    P[K.P_F_COAST] = ch.coasting_force_limit
-    P[K.P_BRAKE_GAIN] = 2.0 * vehicle.brake.torque_per_force * vehicle.brake.piston_area
+    scalars: dict[str, float] = {}
+    scalars["mass"] = m
+    scalars["sprung"] = m_s
+    scalars["iz"] = main.yaw_inertia
+    scalars["ix"] = ch.roll_inertia
+    scalars["iy"] = ch.pitch_inertia
+    scalars["hs"] = h_s
+    scalars["carb"] = main.anti_roll_bar_rate_front
+    scalars["rho"] = ch.air_density
+    scalars["drag_area"] = main.drag_area
+    scalars["lift_f"] = ch.lift_coefficient_front * main.frontal_area
+    scalars["lift_r"] = ch.lift_coefficient_rear * main.frontal_area
+    scalars["ratio"] = ch.steering_ratio
+    scalars["ack"] = ch.ackermann_share
+    scalars["track_f"] = main.track_front
+    scalars["wheelbase"] = l
+    scalars["kt"] = kt
+    scalars["r0"] = r0
+    scalars["pressure"] = tyre.inflation_pressure
+    scalars["kvlow"] = ch.low_speed_damping
+    scalars["vxlow"] = tyre.parameters["VXLOW"]
+    scalars["omega_b"] = ch.brake_torque_smoothing
+    scalars["f_coast"] = ch.coasting_force_limit
+    scalars["brake_gain"] = 2.0 * vehicle.brake.torque_per_force * vehicle.brake.piston_area
     driver = vehicle.driver  # the speed gains are per unit mass in the file
-    P[K.P_KP_V] = driver.speed_gain * m
-    P[K.P_KI_V] = driver.speed_integral_gain * m
-    P[K.P_KP_R] = driver.yaw_rate_gain
-    P[K.P_KI_R] = driver.yaw_rate_integral_gain
-    P[K.P_K_FF] = k_ff
-    P[K.P_MAX_SW] = driver.max_steering_wheel_angle
-    P[K.P_DS_LOSS_SCALE] = vehicle.drive_shaft_loss_scale
-    P[K.P_BRAKE_DRAG_ON] = 1.0 if vehicle.brake_drag else 0.0
-    P[K.P_DAMPER_RECUP] = vehicle.damper_recuperation
-    P[K.P_LOSSES] = 1.0 if losses else 0.0
-    P[K.P_MODE] = float(mode)
-    P[K.P_DT_IN] = dt_in
-    P[K.P_N_IN] = float(n_in)
-    P[K.P_ROAD_DX] = road_dx
-    P[K.P_ROAD_N] = float(road_n)
-    P[K.P_ROLL_GUESS] = tyre.parameters["QSY1"] * m * STANDARD_GRAVITY
-    P[K.P_EPS_ON] = vehicle.steering.enabled
+    scalars["kp_v"] = driver.speed_gain * m
+    scalars["ki_v"] = driver.speed_integral_gain * m
+    scalars["kp_r"] = driver.yaw_rate_gain
+    scalars["ki_r"] = driver.yaw_rate_integral_gain
+    scalars["k_ff"] = k_ff
+    scalars["max_sw"] = driver.max_steering_wheel_angle
+    scalars["ds_loss_scale"] = vehicle.drive_shaft_loss_scale
+    scalars["brake_drag_on"] = 1.0 if vehicle.brake_drag else 0.0
+    scalars["damper_recup"] = vehicle.damper_recuperation
+    scalars["losses"] = 1.0 if losses else 0.0
+    scalars["mode"] = float(mode)
+    scalars["dt_in"] = dt_in
+    scalars["n_in"] = float(n_in)
+    scalars["road_dx"] = road_dx
+    scalars["road_n"] = float(road_n)
+    scalars["roll_guess"] = tyre.parameters["QSY1"] * m * STANDARD_GRAVITY
+    scalars["eps_on"] = vehicle.steering.enabled
     # the sprung mass's weight acts (a_s - a) ahead of the reference point: the pitch moment
     # that the static spring preloads balance
-    P[K.P_PITCH0] = float(np.sum(W[:, K.W_X] * f0))
-    P[K.P_HOLD_PRESSURE] = ch.standstill_brake_pressure
+    scalars["pitch0"] = float(np.sum(wheels["x"] * f0))
+    scalars["hold_pressure"] = ch.standstill_brake_pressure
     pt = vehicle.powertrain.as_core(
         mode=REGENERATION_MODES[vehicle.regeneration],
         rear_share=a / l,
@@ -652,8 +652,8 @@ def _pack(vehicle: TwoTrackVehicle, *, losses: bool, mode: int, dt_in: float, n_
     )  # fmt: skip
     shaft = vehicle.drive_shaft
     return _Packed(
-        P=P,
-        W=W,
+        scalars=K.KernelParameters(**{name: float(v) for name, v in scalars.items()}),
+        wheels=K.WheelParameters(**wheels),
         tyre=tyre.coefficients,
         bearing=vehicle.bearing.as_array(),
         tripod=shaft.joint_parameters("tripod"),
@@ -875,12 +875,12 @@ def _run(vehicle: TwoTrackVehicle, *, time_in: np.ndarray, v_ref: np.ndarray,
     b[K.B_U] = initial_speed
     ws = np.zeros((4, K.S_SIZE))
     for i in range(4):
-        track = left if pk.W[i, K.W_SIDE] > 0 else right
-        ws[i, K.S_ZW] = pk.W[i, K.W_ZW0] + np.interp(
-            start + pk.W[i, K.W_X], np.arange(left.size) * road_dx, track
+        track = left if pk.wheels.side[i] > 0 else right
+        ws[i, K.S_ZW] = pk.wheels.zw0[i] + np.interp(
+            start + pk.wheels.x[i], np.arange(left.size) * road_dx, track
         )
-        ws[i, K.S_OM] = initial_speed / pk.W[i, K.W_RADIUS]
-        _, kya, kxk = _tyre_static(vehicle, pk.W[i, K.W_F0] + pk.W[i, K.W_MASS] * 9.80665)
+        ws[i, K.S_OM] = initial_speed / pk.wheels.radius[i]
+        _, kya, kxk = _tyre_static(vehicle, pk.wheels.f0[i] + pk.wheels.mass[i] * 9.80665)
         ws[i, K.S_KYA] = kya
         ws[i, K.S_KXK] = kxk
     # the drive starts as after the driver held the car on the brake pedal
@@ -896,18 +896,21 @@ def _run(vehicle: TwoTrackVehicle, *, time_in: np.ndarray, v_ref: np.ndarray,
     mm = np.empty((5, 5))
     grid = np.arange(left.size) * road_dx
     zr0 = np.array(
-        [np.interp(start + pk.W[i, K.W_X], grid, left if pk.W[i, K.W_SIDE] > 0 else right)
+        [np.interp(start + pk.wheels.x[i], grid, left if pk.wheels.side[i] > 0 else right)
          for i in range(4)]
     )  # fmt: skip
-    initial = (K._kinetic(pk.P, pk.W, b, ws, mm), K._potential(pk.P, pk.W, b, ws, zr0))
+    initial = (
+        K._kinetic(pk.scalars, pk.wheels, b, ws, mm),
+        K._potential(pk.scalars, pk.wheels, b, ws, zr0),
+    )
     inputs = [np.ascontiguousarray(x, dtype=float) for x in (v_ref, a_ref, lat_ref)]
     outcome = [K.STATUS_OK, 0]
 
     def advance(start: int, stop: int) -> bool:
         outcome[:] = K.run(
-            pk.P, pk.W, pk.tyre, pk.bearing, pk.tripod, pk.ball, pk.shaft, pk.brake, pk.disc,
-            pk.eps, pk.pt, left, right, *inputs, b, ws, bs, start, stop, dt, record_every, rec,
-            rec_w, led,
+            pk.scalars, pk.wheels, pk.tyre, pk.bearing, pk.tripod, pk.ball, pk.shaft, pk.brake,
+            pk.disc, pk.eps, pk.pt, left, right, *inputs, b, ws, bs, start, stop, dt, record_every,
+            rec, rec_w, led,
         )  # fmt: skip
         return outcome[0] == K.STATUS_OK
 
