@@ -2,7 +2,9 @@
 time loop, one module each:
 
 * :mod:`.parameters`: Table 1 (:func:`load_truck`);
-* :mod:`.case`: one operating point validated, shared by the two solvers;
+* :mod:`.case`: one operating point validated, and the state both solvers report
+  (:class:`TruckState`, extended by :class:`TruckOperatingPoint` and
+  :class:`TruckSimulation`);
 * :mod:`.steady`: the steady state solved directly, its maps, the locked state and the
   optimal torque bias;
 * :mod:`.simulation`: the time-stepping simulation and its speed controller.
@@ -22,6 +24,7 @@ References
    doi:10.3390/su17198586.
 """
 
+from chassis_lib.vehicles.offroad_truck.case import TruckState
 from chassis_lib.vehicles.offroad_truck.parameters import TRUCK_FILE, TruckParameters, load_truck
 from chassis_lib.vehicles.offroad_truck.simulation import SpeedController, TruckSimulation, simulate
 from chassis_lib.vehicles.offroad_truck.steady import (
@@ -49,6 +52,7 @@ __all__ = [
     "TruckOperatingPoint",
     "TruckParameters",
     "TruckSimulation",
+    "TruckState",
     "clear_caches",
     "load_truck",
     "locked_state",

@@ -6,6 +6,7 @@ time loop (:mod:`.simulation`), so that both check an operating point the same w
 
 from __future__ import annotations
 
+from dataclasses import dataclass
 from functools import lru_cache
 
 from chassis_lib.paths import data_dir
@@ -21,12 +22,83 @@ from chassis_lib.validation import ParameterError, require_bool, require_choice,
 from chassis_lib.vehicles import _truck_steady as ts
 from chassis_lib.vehicles.offroad_truck.parameters import TruckParameters, load_truck
 
-__all__ = ["SteadyStateError", "TruckCase", "exempt_channels", "truck_case", "wheel_readings"]
+__all__ = [
+    "SteadyStateError",
+    "TruckCase",
+    "TruckState",
+    "exempt_channels",
+    "truck_case",
+    "wheel_readings",
+]
 
 
 class SteadyStateError(RuntimeError):
     """The steady-state solver failed at an operating point (a defect; the message names
     the point). Not raised for a point without a steady state: that is a result."""
+
+
+@dataclass(frozen=True)
+class TruckState:
+    """The truck's state as both solvers report it (SI units; forces for the whole truck).
+
+    The steady state (:class:`~.steady.TruckOperatingPoint`) and the end of a time-domain
+    run (:class:`~.simulation.TruckSimulation`) extend it with what only they have.
+
+    Attributes
+    ----------
+    mode : str
+        One of :data:`~.steady.MODES`.
+    locked, immobilized : bool
+        Whether the differential is locked; whether the truck is immobilised (the
+        paper's immobilisation by slip or sinkage: all efficiencies are then 0).
+    slip_front, slip_rear : float
+        Wheel slips s_f, s_r (Eq. 12) [-]; negative for a braked (idle) axle; 1 when
+        immobilised, NaN when there is no steady state (``mode`` says so).
+    input_torque : float
+        Transfer-case input torque M_I [N m].
+    input_speed : float
+        Transfer-case input speed omega_0 [rad/s]: ``(1 - beta_tb) omega_f + beta_tb
+        omega_r`` (the Willis kinematics of the bias gear set,
+        :func:`chassis_lib.differential.input_speed`), the driven shaft's speed for FWD
+        or RWD.
+    torque_front, torque_rear : float
+        Output-shaft torques M_f, M_r [N m].
+    omega_front, omega_rear : float
+        Output-shaft speeds [rad/s] (wheel speed times the final drive ratio).
+    tractive_force : float
+        F_T of the axles that pull, summed over their wheels [N] (a braked axle's
+        negative F_T counts as a motion resistance).
+    pull : float
+        Sum of F_x over the four wheels [N] (= the drawbar pull in steady state).
+    tractive_efficiency : float
+        eta_d = P_d / P_in = R_D V / (M_I omega_0) (Eq. 23), the true power ratio.
+    mechanical_efficiency : float
+        eta_m = F_x / F_T (Eq. 25) = R_D / F_T.
+    slip_efficiency : float
+        eta_s = 1 - s (Eq. 25) for the axles that pull (aggregated over the axles as the
+        Notes of :class:`~.steady.TruckOperatingPoint` say).
+    transmission_efficiency : float
+        eta_t = 1 - mu_d in open mode (also while slipping at equal speeds), 1 locked
+        or for FWD/RWD (Eq. 27, Section 3).
+    """
+
+    mode: str
+    locked: bool
+    immobilized: bool
+    slip_front: float
+    slip_rear: float
+    input_torque: float
+    input_speed: float
+    torque_front: float
+    torque_rear: float
+    omega_front: float
+    omega_rear: float
+    tractive_force: float
+    pull: float
+    tractive_efficiency: float
+    mechanical_efficiency: float
+    slip_efficiency: float
+    transmission_efficiency: float
 
 
 class TruckCase:

@@ -25,7 +25,12 @@ from chassis_lib.soil import Soil
 from chassis_lib.units import STANDARD_GRAVITY
 from chassis_lib.validation import ParameterError, require_bool, require_real
 from chassis_lib.vehicles import _truck_kernel as tk
-from chassis_lib.vehicles.offroad_truck.case import exempt_channels, truck_case, wheel_readings
+from chassis_lib.vehicles.offroad_truck.case import (
+    TruckState,
+    exempt_channels,
+    truck_case,
+    wheel_readings,
+)
 from chassis_lib.vehicles.offroad_truck.parameters import TruckParameters
 from chassis_lib.vehicles.offroad_truck.steady import paper_efficiencies
 
@@ -84,31 +89,23 @@ DEFAULT_CONTROLLER = SpeedController()
 
 
 @dataclass(frozen=True)
-class TruckSimulation:
+class TruckSimulation(TruckState):
     """Result of :func:`simulate` (SI units; forces for the whole truck).
 
-    The scalar attributes have the definitions of :class:`TruckOperatingPoint`,
-    evaluated at the end of the run (the last step's torques, the end speeds); all
-    efficiencies are 0 and ``immobilized`` is True if the run stopped because the
-    vehicle speed dropped to 0 (or the soil could not carry a wheel).
+    The state (:class:`~.case.TruckState`) is that at the end of the run (the last step's
+    torques, the end speeds); all efficiencies are 0 and ``immobilized`` is True if the
+    run stopped because the vehicle speed dropped to 0 (or the soil could not carry a
+    wheel). ``mode`` is ``"open_equal_speeds"`` for the slipping state held at equal
+    speeds.
 
     Attributes
     ----------
-    tractive_efficiency, mechanical_efficiency, slip_efficiency, transmission_efficiency
-        eta_d = R_D V / (M_I omega_0) and the paper's eta_m, eta_s, eta_t (Eqs. 23-27,
-        aggregated over the axles as in :class:`TruckOperatingPoint`), at the end speeds.
-    slip_front, slip_rear : float
-        Slips at the end (Eq. 12).
-    locked, immobilized : bool
-        Mode of the differential at the end; immobilisation.
-    mode : str
-        One of :data:`MODES` (``"open_equal_speeds"`` for the slipping state held at
-        equal speeds).
-    speed, input_torque, input_speed, torque_front, torque_rear, omega_front, \
-omega_rear, tractive_force, pull : float
-        End values: V [m/s], M_I [N m], omega_0 [rad/s], output-shaft torques [N m] and
-        speeds [rad/s], F_T of the axles that pull and the sum of F_x over the four
-        wheels [N].
+    mode, locked, immobilized, slip_front, slip_rear, input_torque, input_speed, \
+torque_front, torque_rear, omega_front, omega_rear, tractive_force, pull, \
+tractive_efficiency, mechanical_efficiency, slip_efficiency, transmission_efficiency
+        The state at the end of the run, as :class:`~.case.TruckState` defines it.
+    speed : float
+        The vehicle speed V at the end [m/s].
     end_time : float
         Time at which the run ended [s] (t_end unless immobilised).
     settled : bool
@@ -130,24 +127,7 @@ omega_rear, tractive_force, pull : float
         Interval of the recorded samples [s] (a whole number of steps).
     """
 
-    tractive_efficiency: float
-    mechanical_efficiency: float
-    slip_efficiency: float
-    transmission_efficiency: float
-    slip_front: float
-    slip_rear: float
-    locked: bool
-    immobilized: bool
-    mode: str
     speed: float
-    input_torque: float
-    input_speed: float
-    torque_front: float
-    torque_rear: float
-    omega_front: float
-    omega_rear: float
-    tractive_force: float
-    pull: float
     end_time: float
     settled: bool
     ledger: Ledger = field(compare=False)

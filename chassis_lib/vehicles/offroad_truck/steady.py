@@ -28,6 +28,7 @@ from chassis_lib.vehicles import _truck_steady as ts
 from chassis_lib.vehicles.offroad_truck.case import (
     SteadyStateError,
     TruckCase,
+    TruckState,
     exempt_channels,
     truck_case,
     wheel_readings,
@@ -86,7 +87,7 @@ _REASONS = {
 
 
 @dataclass(frozen=True)
-class TruckOperatingPoint:
+class TruckOperatingPoint(TruckState):
     """A steady operating point of the truck (SI units; forces for the whole truck).
 
     The four efficiencies are those the paper defines and maps (Eqs. 23-27), with the
@@ -95,41 +96,12 @@ class TruckOperatingPoint:
 
     Attributes
     ----------
-    mode : str
-        One of :data:`MODES`.
-    locked, immobilized : bool
-        Whether the differential is locked; whether the truck is immobilised (the
-        paper's immobilisation by slip or sinkage: all efficiencies are then 0).
+    mode, locked, immobilized, slip_front, slip_rear, input_torque, input_speed, \
+torque_front, torque_rear, omega_front, omega_rear, tractive_force, pull, \
+tractive_efficiency, mechanical_efficiency, slip_efficiency, transmission_efficiency
+        The state, as :class:`~.case.TruckState` defines it.
     reason : str
         Why there is no steady state (``""`` for a solved point).
-    slip_front, slip_rear : float
-        Wheel slips s_f, s_r (Eq. 12) [-]; negative for a braked (idle) axle; 1 when
-        immobilised, NaN when there is no steady state (``mode`` says so).
-    input_torque : float
-        Transfer-case input torque M_I [N m].
-    input_speed : float
-        Transfer-case input speed omega_0 [rad/s]: ``(1 - beta_tb) omega_f + beta_tb
-        omega_r`` (the Willis kinematics of the bias gear set,
-        :func:`chassis_lib.differential.input_speed`), the driven shaft's speed for FWD
-        or RWD.
-    torque_front, torque_rear : float
-        Output-shaft torques M_f, M_r [N m].
-    omega_front, omega_rear : float
-        Output-shaft speeds [rad/s] (wheel speed times the final drive ratio).
-    tractive_force : float
-        F_T of the axles that pull, summed over their wheels [N] (a braked axle's
-        negative F_T counts as a motion resistance).
-    pull : float
-        Sum of F_x over the four wheels [N] (= the drawbar pull in steady state).
-    tractive_efficiency : float
-        eta_d = P_d / P_in = R_D V / (M_I omega_0) (Eq. 23), the true power ratio.
-    mechanical_efficiency : float
-        eta_m = F_x / F_T (Eq. 25) = R_D / F_T.
-    slip_efficiency : float
-        eta_s = 1 - s (Eq. 25) for the axles that pull (see Notes).
-    transmission_efficiency : float
-        eta_t = 1 - mu_d in open mode (also while slipping at equal speeds), 1 locked
-        or for FWD/RWD (Eq. 27, Section 3).
     efficiency_product : float
         eta_m eta_s eta_t, which Eq. (25) equates with eta_d; it departs from the true
         eta_d because the wheel torque is not F_T r and the differential's loss is not
@@ -169,23 +141,6 @@ class TruckOperatingPoint:
     j = s x.
     """
 
-    mode: str
-    locked: bool
-    immobilized: bool
-    slip_front: float
-    slip_rear: float
-    input_torque: float
-    input_speed: float
-    torque_front: float
-    torque_rear: float
-    omega_front: float
-    omega_rear: float
-    tractive_force: float
-    pull: float
-    tractive_efficiency: float
-    mechanical_efficiency: float
-    slip_efficiency: float
-    transmission_efficiency: float
     efficiency_product: float
     differential_efficiency: float
     power: dict = field(compare=False)
