@@ -3,9 +3,13 @@
 Every notebook's validation cell (the first code cell after its ``parameters`` cell)
 opens with one line::
 
-    check_parameters()
+    check_parameters("tum2016/fig13_potentials", globals())
 
-It does two things when the notebook runs in a kernel:
+It checks every parameter against its declared type and range
+(``data/notebooks/<paper>.toml``, :mod:`chassis_lib.notebook_parameters`), in the order
+of the parameters cell, and writes the validated values back into the notebook's
+namespace: a bad value stops the run there, naming the parameter, its value and what is
+allowed. Besides, when the notebook runs in a kernel:
 
 1. **Unknown names stop the run.** papermill injects the values of ``-p``/``-y``/``-r``
    in a cell of its own right after the ``parameters`` cell, and only warns about a name
@@ -42,17 +46,20 @@ It does two things when the notebook runs in a kernel:
    output notebook written into the repository counts as asked.
 
 Outside a kernel (the cells run with :func:`exec`, as some tests do) there is no input
-history: nothing was injected, and the working directory is used.
+history: nothing was injected, and the working directory is used; the values are still
+checked. The names are checked before the values, so that a misspelt name is reported as
+such, not through the default it left in place.
 """
 
 from __future__ import annotations
 
 import ast
 import os
-from collections.abc import Sequence
+from collections.abc import MutableMapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 
+from chassis_lib.notebook_parameters import validate_declared
 from chassis_lib.paths import REPOSITORY_ROOT
 from chassis_lib.scorecard import set_default_directory
 from chassis_lib.validation import ParameterError
@@ -92,14 +99,25 @@ class NotebookRun:
     scorecard_directory: Path | None = None
 
 
-def check_parameters(history: Sequence[str] | None = None) -> NotebookRun:
+def check_parameters(
+    notebook: str | None = None,
+    namespace: MutableMapping[str, object] | None = None,
+    history: Sequence[str] | None = None,
+) -> NotebookRun:
     """Stop on a parameter the notebook does not have; choose where its scorecard goes.
 
-    Call it first in the notebook's validation cell, with no argument (see the module
-    docstring for what it checks and decides).
+    It is the notebook's validation cell: ``check_parameters("<paper>/<notebook>",
+    globals())`` (see the module docstring for what it checks and decides).
 
     Parameters
     ----------
+    notebook : str, optional
+        ``"<paper>/<notebook>"``: its parameters are validated against their declared
+        types and ranges (``data/notebooks/<paper>.toml``,
+        :func:`chassis_lib.notebook_parameters.validate_declared`), and the validated
+        values written back into ``namespace``. Without it only the names are checked.
+    namespace : dict, optional
+        The notebook's global namespace (``globals()``); required with ``notebook``.
     history : sequence of str, optional
         The sources of the cells run so far, the current (validation) cell last. By
         default the kernel's input history (IPython's ``In``); outside IPython there
@@ -113,7 +131,8 @@ def check_parameters(history: Sequence[str] | None = None) -> NotebookRun:
     ------
     ParameterError
         If papermill injected a name that is neither one of the notebook's parameters
-        nor a run option (the message names it and lists the parameters), if
+        nor a run option (the message names it and lists the parameters), if a declared
+        parameter's value is not allowed (naming it, its value and the range), if
         ``scorecard_dir`` is not a folder name, or if the scorecard of a run with new
         parameters would land in the repository unasked.
     """
@@ -131,6 +150,10 @@ def check_parameters(history: Sequence[str] | None = None) -> NotebookRun:
             + ", ".join(RUN_OPTIONS)
             + ")",
         )
+    if notebook is not None:
+        if namespace is None:
+            raise ParameterError("namespace", None, "the notebook's globals() with a notebook name")
+        validate_declared(notebook, namespace)
     source, output = _papermill_paths(injected)
     directory = _scorecard_directory(injected, source, output)
     set_default_directory(directory)
@@ -187,7 +210,7 @@ def _injected_and_parameters(cells: list[str]) -> tuple[dict, list[str]]:
             "parameters cell",
             cells[-3][:80] if len(cells) >= 3 else None,
             "the notebook's parameters cell (name = value lines) right before papermill's "
-            "injected cell: is check_parameters() in the first code cell after it?",
+            "injected cell: is check_parameters(...) in the first code cell after it?",
         )
     return injected, list(parameters)
 

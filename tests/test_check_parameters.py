@@ -188,7 +188,7 @@ def injected(**values: object) -> str:
 
 
 def test_history_without_injection_checks_nothing_and_keeps_the_working_directory() -> None:
-    run = check_parameters(["import x", PARAMETERS, VALIDATION])
+    run = check_parameters(history=["import x", PARAMETERS, VALIDATION])
     assert run.parameters == ("speed", "label")
     assert run.injected == {}
     assert run.scorecard_directory is None
@@ -196,23 +196,23 @@ def test_history_without_injection_checks_nothing_and_keeps_the_working_director
 
 def test_history_with_injection_reads_values_and_names_the_unknown() -> None:
     with pytest.raises(ParameterError) as info:
-        check_parameters([PARAMETERS, injected(speed=1.0, mu_D=0.1), VALIDATION])
+        check_parameters(history=[PARAMETERS, injected(speed=1.0, mu_D=0.1), VALIDATION])
     assert info.value.name == "mu_D"
     assert info.value.value == 0.1
 
 
 def test_history_where_the_parameters_cell_is_missing_says_so() -> None:
     with pytest.raises(ParameterError, match="parameters cell"):
-        check_parameters(["print(1)", injected(speed=1.0), VALIDATION])
+        check_parameters(history=["print(1)", injected(speed=1.0), VALIDATION])
 
 
 def test_outside_a_kernel_nothing_is_checked() -> None:
-    assert check_parameters() == check_parameters([])
+    assert check_parameters() == check_parameters(history=[])
 
 
 def test_scorecard_dir_must_be_a_folder_name() -> None:
     with pytest.raises(ParameterError, match="scorecard_dir"):
-        check_parameters([PARAMETERS, injected(scorecard_dir=3), VALIDATION])
+        check_parameters(history=[PARAMETERS, injected(scorecard_dir=3), VALIDATION])
 
 
 def test_default_directory_hook_of_the_scorecard(tmp_path: Path, monkeypatch) -> None:

@@ -57,6 +57,7 @@ LAYER_OF = {
     "chassis_lib.tire": "phenomena",
     "chassis_lib.vehicles": "vehicles",
     "chassis_lib.notebook": "studies",
+    "chassis_lib.notebook_parameters": "studies",
     "chassis_lib.scorecard": "studies",
     "chassis_lib.studies": "studies",
     "chassis_lib.viz": "viz",

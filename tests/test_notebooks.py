@@ -78,10 +78,22 @@ def test_one_parameters_cell_validated_in_the_next_code_cell(notebook_path: Path
     assert notebook["cells"][index]["cell_type"] == "code"
     following = notebook["cells"][index + 1]
     assert following["cell_type"] == "code", "the cell after the parameters validates them"
-    for name in parameter_defaults(notebook):
-        assert re.search(rf"\b{name}\s*=\s*\w+\(\s*\"{name}\"", source(following)), (
-            f"parameter {name!r} is not checked by name in the cell after the parameters"
-        )
+    # its declarations (data/notebooks/<paper>.toml) name every parameter:
+    # tests/test_declared_parameters.py
+    call = f'check_parameters("{notebook_path.parent.name}/{notebook_path.stem}", globals())'
+    assert call in source(following), f"the cell after the parameters does not call {call}"
+
+
+#: Longest code cell a notebook may have: about a screen. Longer code is a study or a
+#: figure of the library (chassis_lib.studies, chassis_lib.viz), where it is tested.
+MAX_CELL_LINES = 40
+
+
+def test_no_code_cell_longer_than_a_screen(notebook_path: Path) -> None:
+    for number, cell in enumerate(load_notebook(notebook_path)["cells"]):
+        if cell["cell_type"] == "code":
+            lines = len(source(cell).splitlines())
+            assert lines <= MAX_CELL_LINES, f"cell {number} has {lines} lines"
 
 
 def test_no_function_or_class_definitions(notebook_path: Path) -> None:

@@ -13,8 +13,12 @@ centramatic
 centramatic_fleet
     The executive summary's fleet economics: fuel, money and emissions saved.
 tum2016
-    The two-track studies: verification manoeuvres, the drives of Figs. 12-13, the
-    saving potentials, the gap attribution and the explorer's response surface.
+    The two-track studies: the drives of Figs. 12-13, the saving potentials, the gap
+    attribution and the explorer's response surface.
+tum2016_verification
+    The two-track model's own checks: the ISO 4138 circle and ISO 7401 step steer, the
+    toe and left/right checks, the step study and the road inputs of Fig. 11, with their
+    scorecards.
 comparison
     The three papers' vehicles on one ledger: each channel group as a share of the energy
     put in, per km and per tonne-km, and tum2016's rolling-resistance lever on the truck.

@@ -16,7 +16,14 @@ check), these functions keep the notebooks free of model code:
   the closed-form linear quarter car of the same wheel end, and the simulation in the
   linear limit beside it;
 * :func:`wheel_end_comparison`: one wheel end without and with a balancer, with its time
-  series (report Figs. 10-11), drawn by :mod:`chassis_lib.viz.centramatic`.
+  series (report Figs. 10-11), drawn by :mod:`chassis_lib.viz.centramatic`;
+* :func:`is_report_point`: whether a scenario is the report's operating point (the rows
+  against the report's numbers are recorded only there);
+* :func:`closed_form_damping_power`, :func:`uncertainty_grid`, :func:`uncertainty_band`,
+  :func:`balancer_break_even` and :func:`beyond_table`: the sweeps beyond the report's
+  one point (speed, imbalance, degradation, the assumed damper curve and tyre stiffness);
+* :func:`damper_law_force` and :func:`damper_law_errors`: the degressive law the assumed
+  Fig. 5 curve is sampled from, against the curve and its public source table.
 
 The fleet economics of the executive summary are in
 :mod:`chassis_lib.studies.centramatic_fleet`. All inputs and outputs are SI (m/s, kg, N,
@@ -30,9 +37,14 @@ import dataclasses
 import numpy as np
 import pandas as pd
 
-from chassis_lib.suspension import DamperCurve, load_damper_curve, spring_rate
+from chassis_lib.suspension import (
+    DamperCurve,
+    degressive_damper_force,
+    load_damper_curve,
+    spring_rate,
+)
 from chassis_lib.tire.simple_pacejka import rolling_radius
-from chassis_lib.units import STANDARD_GRAVITY
+from chassis_lib.units import STANDARD_GRAVITY, from_si
 from chassis_lib.validation import (
     ParameterError,
     require_bool,
@@ -42,8 +54,10 @@ from chassis_lib.validation import (
 )
 from chassis_lib.vehicles.linear_quarter_car import (
     LinearQuarterCar,
+    QuarterCarModes,
     frequency_response,
     imbalance_force_amplitude,
+    imbalance_sweep,
 )
 from chassis_lib.vehicles.quarter_truck import (
     AXLES,
@@ -58,6 +72,13 @@ from chassis_lib.vehicles.quarter_truck import (
 
 __all__ = [
     "SWEEP_PARAMETERS",
+    "BalancerBreakEven",
+    "balancer_break_even",
+    "beyond_table",
+    "closed_form_damping_power",
+    "damper_law_errors",
+    "damper_law_force",
+    "is_report_point",
     "ledger_table",
     "linear_limit_check",
     "linear_power_curve",
@@ -66,6 +87,8 @@ __all__ = [
     "savings_sweep",
     "static_rolling_radius",
     "truck_variant",
+    "uncertainty_band",
+    "uncertainty_grid",
     "wheel_end_comparison",
 ]
 
@@ -656,3 +679,407 @@ def wheel_end_comparison(
         simulate(axle, balancer=False, **scenario),
         simulate(axle, balancer=True, **scenario),
     )
+
+
+# ---------------------------------------------------------------------------------------
+# The report's operating point
+# ---------------------------------------------------------------------------------------
+
+
+def is_report_point(
+    truck: QuarterTruckParameters | None = None,
+    *,
+    speed: float,
+    imbalance: float,
+    damper_degradation: float,
+    duration: float | None = None,
+) -> bool:
+    """Whether a scenario is the report's operating point (Section 3, Table 1).
+
+    The rows that compare a run with the report's own numbers (W_o, W_n, the saving and
+    its statements) are recorded only there: 57.5 mph, 8 + 2 oz per wheel end, 30 %
+    damping degradation and (when given) 2 h.
+
+    Parameters
+    ----------
+    truck : QuarterTruckParameters, optional
+        The truck whose scenario is the report's; ``None`` loads ``data/centramatic``.
+    speed : float
+        Truck speed of the run [m/s].
+    imbalance : float
+        Imbalance mass per wheel end [kg].
+    damper_degradation : float
+        Damping degradation [-].
+    duration : float, optional
+        Duration of the run [s]; ``None`` leaves it out of the comparison.
+
+    Returns
+    -------
+    bool
+        True when every given input equals the truck's to a relative 1e-9.
+    """
+    truck = _truck(truck)
+    given = [speed, imbalance, damper_degradation]
+    report = [truck.speed, truck.imbalance, truck.damper_degradation]
+    if duration is not None:
+        given.append(duration)
+        report.append(truck.duration)
+    return bool(np.allclose(given, report, rtol=1e-9, atol=0.0))
+
+
+# ---------------------------------------------------------------------------------------
+# Beyond the report's point: closed form over speed, uncertainty band, break-even
+# ---------------------------------------------------------------------------------------
+
+
+def closed_form_damping_power(speeds, *, truck: QuarterTruckParameters | None = None):
+    """Mean damping power the imbalance puts into the whole truck, in closed form.
+
+    Each wheel end is the linear quarter car of :func:`linear_quarter_car` (the damper
+    linearised at dv = 0, degraded, with the axle factor) under the rotating force of
+    the report's imbalance on the tyre circumference, the wheel turning at
+    ``v / r_e0`` (:func:`static_rolling_radius` without balancer); the shock damper and
+    tyre damping powers of each wheel end are summed over the ten wheel ends.
+
+    Parameters
+    ----------
+    speeds : array_like
+        Truck speeds v [m/s] > 0, one-dimensional.
+    truck : QuarterTruckParameters, optional
+        ``None`` loads ``data/centramatic``.
+
+    Returns
+    -------
+    numpy.ndarray
+        Mean dissipated power of the truck [W] at each speed (shock dampers + tyre
+        damping), the closed-form counterpart of ``damping_saved_W`` of
+        :func:`savings_sweep`.
+    """
+    truck = _truck(truck)
+    v = require_finite_array("speeds", speeds)
+    if v.ndim != 1 or v.size < 1 or np.any(v <= 0.0):
+        raise ParameterError("speeds", speeds, "a sequence of speeds > 0 [m/s]")
+    power = np.zeros_like(v)
+    for axle in AXLES:
+        response = imbalance_sweep(
+            linear_quarter_car(axle, truck=truck),
+            v,
+            imbalance_mass=truck.imbalance,
+            imbalance_radius=truck.tire.radius,
+            rolling_radius=static_rolling_radius(axle, balancer=False, truck=truck),
+        )
+        power = power + truck.wheel_end(axle).wheel_ends * response.vertical.dissipated_power
+    return power
+
+
+def uncertainty_grid(
+    damper_scales, tyre_stiffness_factors, *, truck: QuarterTruckParameters | None = None
+) -> pd.DataFrame:
+    """The truck's saving at the report's point over the assumed damper curve and k_z.
+
+    Every combination of a factor on the whole damper curve (Fig. 5, assumed) and a
+    factor on the tyre vertical stiffness (the report's 500 kN/m, "k/3"), each point a
+    :func:`savings_sweep` of the truck without and with balancers.
+
+    Parameters
+    ----------
+    damper_scales : sequence of float
+        Factors on the damping curve [-] >= 0.
+    tyre_stiffness_factors : sequence of float
+        Factors on the truck's tyre vertical stiffness [-] > 0.
+    truck : QuarterTruckParameters, optional
+        Base truck; ``None`` loads ``data/centramatic``.
+
+    Returns
+    -------
+    pandas.DataFrame
+        The saving (W_o - W_n) / W_o [-], indexed by the damper scale (index name
+        ``"damper curve scale"``), one column per stiffness factor (columns name
+        ``"k_z factor"``).
+    """
+    truck = _truck(truck)
+    grid = {}
+    for factor in tyre_stiffness_factors:
+        variant = truck_variant(truck, tire_stiffness=factor * truck.tire.vertical_stiffness)
+        grid[factor] = savings_sweep("damper_scale", list(damper_scales), truck=variant)["saving"]
+    grid = pd.DataFrame(grid)
+    grid.columns.name = "k_z factor"
+    grid.index.name = "damper curve scale"
+    return grid
+
+
+def uncertainty_band(
+    speeds,
+    damper_scales,
+    tyre_stiffness_factors,
+    *,
+    truck: QuarterTruckParameters | None = None,
+) -> pd.DataFrame:
+    """The truck's saving over speed, with one assumed input varied at a time.
+
+    Parameters
+    ----------
+    speeds : array_like
+        Truck speeds [m/s] > 0.
+    damper_scales : sequence of float
+        Factors on the damping curve [-] >= 0 (the tyre stiffness as the report's).
+    tyre_stiffness_factors : sequence of float
+        Factors on the tyre vertical stiffness [-] > 0 (the damper curve as assumed).
+    truck : QuarterTruckParameters, optional
+        Base truck; ``None`` loads ``data/centramatic``.
+
+    Returns
+    -------
+    pandas.DataFrame
+        The saving (W_o - W_n) / W_o [-], indexed by speed [m/s], one column per variant,
+        columns ``("damper_scale", s)`` then ``("tyre_stiffness_factor", f)``; the band
+        is its row-wise minimum and maximum.
+    """
+    truck = _truck(truck)
+    band = [
+        savings_sweep("speed", speeds, truck=truck_variant(truck, damper_scale=s))["saving"]
+        for s in damper_scales
+    ]
+    band += [
+        savings_sweep(
+            "speed",
+            speeds,
+            truck=truck_variant(truck, tire_stiffness=f * truck.tire.vertical_stiffness),
+        )["saving"]
+        for f in tyre_stiffness_factors
+    ]
+    band = pd.concat(band, axis=1)
+    band.columns = pd.MultiIndex.from_tuples(
+        [("damper_scale", float(s)) for s in damper_scales]
+        + [("tyre_stiffness_factor", float(f)) for f in tyre_stiffness_factors],
+        names=["input", "factor"],
+    )
+    return band
+
+
+@dataclasses.dataclass(frozen=True)
+class BalancerBreakEven:
+    """Where the balancers start to save energy, from the sweeps of :func:`savings_sweep`.
+
+    Attributes
+    ----------
+    speed : float
+        Speed [m/s] at which the saving crosses zero, interpolated linearly between the
+        simulated speeds; NaN if the saving stays <= 0 over them.
+    speed_rising : bool
+        Whether the saving rises strictly with speed over the simulated speeds (else the
+        interpolated crossing may not be the only one).
+    imbalance : float
+        Imbalance mass per wheel end [kg] at which ``saving = a + b m^2`` (fitted to the
+        imbalance sweep, least squares) crosses zero, extrapolated; NaN if the fit does
+        not cross zero.
+    imbalance_fit : tuple of float
+        ``(b, a)``: b [1/kg^2] and a [-] of the fit (the order of ``numpy.polyfit``).
+    """
+
+    speed: float
+    speed_rising: bool
+    imbalance: float
+    imbalance_fit: tuple[float, float]
+
+    def saving_at_imbalance(self, mass) -> np.ndarray:
+        """The fitted saving ``a + b m^2`` [-] at imbalance masses ``mass`` [kg]."""
+        slope, intercept = self.imbalance_fit
+        return intercept + slope * np.asarray(mass, dtype=float) ** 2
+
+
+def balancer_break_even(speed_sweeps, imbalance_sweep_table: pd.DataFrame) -> BalancerBreakEven:
+    """Speed and imbalance above which the balancers save energy.
+
+    Parameters
+    ----------
+    speed_sweeps : sequence of pandas.DataFrame
+        :func:`savings_sweep` results over ``"speed"`` (e.g. the simulated range and a
+        wider one); they are joined and sorted by speed.
+    imbalance_sweep_table : pandas.DataFrame
+        A :func:`savings_sweep` result over ``"imbalance"`` [kg], at least two masses.
+
+    Returns
+    -------
+    BalancerBreakEven
+    """
+    combined = pd.concat(list(speed_sweeps))["saving"].sort_index()
+    saving = combined.to_numpy()
+    rising = bool(np.all(np.diff(saving) > 0.0))
+    speed = (
+        float(np.interp(0.0, saving, combined.index.to_numpy()))
+        if combined.max() > 0.0
+        else float("nan")
+    )
+    mass = imbalance_sweep_table.index.to_numpy()
+    fit = np.polyfit(mass**2, imbalance_sweep_table["saving"].to_numpy(), 1)
+    square = -fit[1] / fit[0] if fit[0] != 0.0 else float("nan")
+    imbalance = float(np.sqrt(square)) if square >= 0.0 else float("nan")
+    return BalancerBreakEven(
+        speed=speed,
+        speed_rising=rising,
+        imbalance=imbalance,
+        imbalance_fit=(float(fit[0]), float(fit[1])),
+    )
+
+
+def beyond_table(
+    by_speed: pd.DataFrame,
+    by_imbalance: pd.DataFrame,
+    by_degradation: pd.DataFrame,
+    grid: pd.DataFrame,
+    break_even: BalancerBreakEven,
+    drive_modes: QuarterCarModes,
+) -> pd.DataFrame:
+    """What the sweeps find beyond the report's one point, as a table of quantities.
+
+    Parameters
+    ----------
+    by_speed, by_imbalance, by_degradation : pandas.DataFrame
+        :func:`savings_sweep` results over ``"speed"`` [m/s], ``"imbalance"`` [kg] and
+        ``"damper_degradation"`` [-]; the quantities name their ranges.
+    grid : pandas.DataFrame
+        :func:`uncertainty_grid` (saving [-] over damper scale x k_z factor).
+    break_even : BalancerBreakEven
+        From :func:`balancer_break_even`.
+    drive_modes : QuarterCarModes
+        Modes of the drive wheel end's linear quarter car (:func:`linear_quarter_car`).
+
+    Returns
+    -------
+    pandas.DataFrame
+        Indexed by ``quantity``, columns ``value``, ``unit`` and ``note``, in the book's
+        display units: the largest saving over each sweep and over the band [%], the
+        break-even speed [mph] and imbalance [oz], and the drive wheel end's wheel-hop
+        natural frequency [Hz].
+    """
+
+    def span(values, unit: str) -> str:
+        low, high = from_si(np.min(values), unit), from_si(np.max(values), unit)
+        return f"{low:g}-{high:g}"
+
+    speeds = by_speed.index.to_numpy()
+    masses = by_imbalance.index.to_numpy()
+    degradations = 100 * by_degradation.index.to_numpy()
+    rows = [
+        (
+            f"largest saving over {span(speeds, 'mph')} mph",
+            100 * by_speed["saving"].max(),
+            "%",
+            f"at {from_si(by_speed['saving'].idxmax(), 'mph'):g} mph",
+        ),
+        (
+            f"largest saving over {span(masses, 'oz')} oz",
+            100 * by_imbalance["saving"].max(),
+            "%",
+            f"at {from_si(by_imbalance['saving'].idxmax(), 'oz'):g} oz",
+        ),
+        (
+            f"largest saving over {np.min(degradations):g}-{np.max(degradations):g} %"
+            " damping degradation",
+            100 * by_degradation["saving"].max(),
+            "%",
+            f"at {100 * by_degradation['saving'].idxmax():g} %",
+        ),
+        (
+            "largest saving over the uncertainty band",
+            100 * grid.max().max(),
+            "%",
+            f"damper scale {min(grid.index):g}-{max(grid.index):g} x k_z factor "
+            f"{min(grid.columns):g}-{max(grid.columns):g}",
+        ),
+        (
+            "speed above which the balancers save energy",
+            from_si(break_even.speed, "mph"),
+            "mph",
+            "interpolated between simulated speeds"
+            + ("" if break_even.speed_rising else " (the saving is not monotonic!)"),
+        ),
+        (
+            "imbalance above which the balancers save energy",
+            from_si(break_even.imbalance, "oz"),
+            "oz",
+            "saving = a + b m^2 fitted to the imbalance sweep and extrapolated",
+        ),
+        (
+            "wheel-hop natural frequency, drive wheel end (linearised)",
+            float(drive_modes.natural_frequencies_hz[1]),
+            "Hz",
+            f"damping ratio {drive_modes.modal_damping_ratios[1]:.2f}: overdamped,"
+            " no resonance at any speed",
+        ),
+    ]
+    return pd.DataFrame(rows, columns=["quantity", "value", "unit", "note"]).set_index("quantity")
+
+
+# ---------------------------------------------------------------------------------------
+# The assumed damper curve of Fig. 5 and its degressive law
+# ---------------------------------------------------------------------------------------
+
+
+def damper_law_force(curve: DamperCurve, velocity, *, scaled: bool = True) -> np.ndarray:
+    """Force of the degressive law the assumed Fig. 5 curve is sampled from [N].
+
+    ``F = c_e v / (1 + d_e v)`` in extension, ``c_c v / (1 - d_c v)`` in compression
+    (:func:`~chassis_lib.suspension.degressive_damper_force`), with the MAN Kat1
+    coefficients of ``data/centramatic/damper.toml`` the curve was loaded with; not
+    extrapolated like the curve, and neither degraded nor scaled by an axle factor.
+
+    Parameters
+    ----------
+    curve : DamperCurve
+        From :func:`~chassis_lib.suspension.load_damper_curve` (its ``table`` holds the
+        law's coefficients).
+    velocity : array_like
+        Velocity difference dv [m/s] (> 0: extension).
+    scaled : bool
+        Multiply by the curve's ``scale`` (True), or give the law as published (False).
+
+    Returns
+    -------
+    numpy.ndarray
+        Damper force [N].
+    """
+    if not isinstance(curve, DamperCurve) or curve.table is None:
+        raise ParameterError("curve", curve, "a DamperCurve loaded with its table")
+    scaled = require_bool("scaled", scaled)
+    law = {key: entry.value for key, entry in curve.table.entries.items()}
+    force = degressive_damper_force(
+        velocity,
+        law["rebound_coefficient"],
+        law["rebound_degressivity"],
+        law["bump_coefficient"],
+        law["bump_degressivity"],
+    )
+    return curve.scale * force if scaled else force
+
+
+def damper_law_errors(curve: DamperCurve, source_table: pd.DataFrame) -> tuple[float, float]:
+    """How well the degressive law matches its public table, and the curve the law.
+
+    Parameters
+    ----------
+    curve : DamperCurve
+        The assumed curve (:func:`~chassis_lib.suspension.load_damper_curve`).
+    source_table : pandas.DataFrame
+        The Project Chrono MAN Kat1 table (``data/centramatic/MAN_Kat1_shock_table.csv``),
+        columns ``velocity_m_s`` [m/s] and ``force_N`` [N].
+
+    Returns
+    -------
+    tuple of float
+        ``(law_error, sample_error)`` [-]: the largest relative force error of the law
+        (unscaled) against the table (forces below 1 N count as 1 N), and of the curve's
+        tabulated forces ``dv b(dv)`` against the law (scaled like the curve).
+    """
+    velocity = source_table["velocity_m_s"].to_numpy()
+    force = source_table["force_N"].to_numpy()
+    law_error = np.max(
+        np.abs(damper_law_force(curve, velocity, scaled=False) - force)
+        / np.maximum(np.abs(force), 1.0)
+    )
+    table_law = damper_law_force(curve, curve.velocities)
+    sample_error = np.max(
+        np.abs(curve.coefficients * curve.velocities - table_law) / np.abs(table_law)
+    )
+    return float(law_error), float(sample_error)

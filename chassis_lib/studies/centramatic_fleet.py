@@ -52,6 +52,7 @@ from dataclasses import dataclass, field
 from functools import cache
 from pathlib import Path
 
+import numpy as np
 import pandas as pd
 
 from chassis_lib.params import (
@@ -63,6 +64,7 @@ from chassis_lib.params import (
     validate_fields,
 )
 from chassis_lib.paths import data_dir
+from chassis_lib.published import PublishedSet
 from chassis_lib.units import from_si, to_si
 from chassis_lib.validation import ParameterError, require_real
 
@@ -75,6 +77,7 @@ __all__ = [
     "load_stated_figures",
     "summary_check",
     "summary_implied_inputs",
+    "summary_published_keys",
 ]
 
 #: Path of the economics table relative to ``data/``.
@@ -691,3 +694,42 @@ def summary_implied_inputs(
             "ratio": [i / ref for i, ref in zip(implied, reference, strict=True)],
         }
     )
+
+
+def summary_published_keys(check: pd.DataFrame, published: PublishedSet) -> list[str]:
+    """The ``published.toml`` key of each figure of :func:`summary_check`, by its value.
+
+    A figure is matched to the executive summary's entry (a key starting ``summary_``,
+    not a statement) whose value equals the figure as stated (``numpy.isclose`` with a
+    relative 1e-9), so that the scorecard compares each figure with the entry the book
+    quotes; ``economics.toml [stated]``, which :func:`summary_check` reads, holds the
+    same numbers under its own keys.
+
+    Parameters
+    ----------
+    check : pandas.DataFrame
+        :func:`summary_check` (its ``stated`` and ``unit`` columns).
+    published : PublishedSet
+        ``load_published("centramatic")`` (or a scorecard's ``published``).
+
+    Returns
+    -------
+    list of str
+        One key per row of ``check``, in order; a figure no number entry states gets
+        ``"(none stating <value> <unit>)"``, which no scorecard row accepts, so that the
+        missing entry stops the notebook naming its value. So does the bound "more than
+        240 billion miles", which ``published.toml`` holds as a statement
+        (``summary_heavy_truck_miles``).
+    """
+    if not isinstance(check, pd.DataFrame) or not {"stated", "unit"} <= set(check.columns):
+        raise ParameterError("check", check, "a summary_check table (stated and unit columns)")
+    stated = {
+        key: entry.value
+        for key, entry in published.items()
+        if key.startswith("summary_") and not entry.is_statement
+    }
+    keys = []
+    for value, unit in zip(check["stated"], check["unit"], strict=True):
+        matching = [k for k, v in stated.items() if np.isclose(v, value, rtol=1e-9)]
+        keys.append(matching[0] if matching else f"(none stating {value:g} {unit})")
+    return keys

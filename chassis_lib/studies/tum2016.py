@@ -1,9 +1,10 @@
-"""The studies of tum2016 part 2 run on the two-track model: verification manoeuvres,
-the drive, the loss distribution (Fig. 12), the saving potentials (Fig. 13), the gap
-attribution, the explorer's response surface and the book's own variations (road
-classes, driving styles, the assumed parameters).
+"""The studies of tum2016. Part 2 runs on the two-track model: the verification
+manoeuvres, the drive, the loss distribution (Fig. 12), the saving potentials (Fig. 13),
+the gap attribution, the explorer's response surface and the book's own variations (road
+classes, driving styles, the assumed parameters). Part 1 sweeps the component sub-models
+of Section 3.2 on their own (the last list below).
 
-Everything here calls :func:`chassis_lib.vehicles.two_track.simulate` or
+The drive studies call :func:`chassis_lib.vehicles.two_track.simulate` or
 :func:`~chassis_lib.vehicles.two_track.simulate_manoeuvre`; the notebooks only choose
 parameters, and :mod:`chassis_lib.viz.tum2016` draws. The functions that
 :func:`chassis_lib.sweep.sweep` runs in parallel (:func:`drive_summary`,
@@ -19,6 +20,22 @@ arguments and return a :class:`DriveSummary`.
   :func:`predict_losses`: the explorer's fast path, a response surface of the chassis
   losses over the levers, built from whole WLTC drives and checked against others
   (``python -m chassis_lib.studies.tum2016`` builds it).
+* :func:`variation_band`: Fig. 12 with its range over the one-at-a-time variations of
+  the assumed parameters; :func:`surface_check_table`: the response surface against
+  whole drives.
+
+The component sub-models of Section 3.2 as the notebooks sweep them (no two-track drive):
+
+* wheel bearing (Fig. 2, Eqs. 7-10): :func:`cornering_load_case`,
+  :func:`braking_load_case` (:class:`WheelLoadCase`) and the hub's equilibrium
+  :func:`hub_equilibrium_residual`;
+* drive shaft (Figs. 3-4, Eqs. 11-15): :func:`articulation_sweeps`
+  (:class:`ArticulationSweeps`) and :func:`shift_form_difference`, the parallel against a
+  loss-proportional shift of Eqs. 13-14;
+* brake caliper (Table 2, Figs. 7-9): :func:`transfer_function_curves`
+  (:class:`TransferFunctionCurves`), :func:`disc_rotation_study`
+  (:class:`DiscRotationStudy`), :func:`drag_after_application` (:class:`ApplicationDrag`)
+  and :func:`play_reset_pressure`.
 
 References
 ----------
@@ -41,6 +58,24 @@ from typing import NamedTuple
 import numpy as np
 import pandas as pd
 
+from chassis_lib.losses.bearing import BearingLoads, WheelBearing, bearing_loads
+from chassis_lib.losses.brake import (
+    CaliperDrag,
+    RotationResult,
+    apply_brake,
+    caliper_force_on_disc,
+    disc_tilt,
+    initial_state,
+    residual_torque_over_rotation,
+    transfer_function,
+    upright_torque,
+)
+from chassis_lib.losses.driveshaft import (
+    DriveShaft,
+    JointAngles,
+    articulation_angles,
+    joint_efficiency,
+)
 from chassis_lib.params import ParameterTable, read_section
 from chassis_lib.paths import data_dir
 from chassis_lib.road import iso8608_profile, load_cycle, load_lateral_profiles
@@ -75,30 +110,47 @@ __all__ = [
     "POTENTIALS",
     "SHARE_KEYS",
     "SURFACE_ROADS",
+    "ApplicationDrag",
+    "ArticulationSweeps",
     "ChassisShares",
     "CircularTest",
+    "DiscRotationStudy",
     "DriveSummary",
     "StepSteerTest",
+    "TransferFunctionCurves",
+    "VariationBand",
+    "WheelLoadCase",
+    "articulation_sweeps",
+    "braking_load_case",
     "build_explorer_surface",
     "chassis_shares",
     "constant_radius_test",
+    "cornering_load_case",
+    "disc_rotation_study",
+    "drag_after_application",
     "drive_case",
     "drive_summary",
     "equal_thirds",
     "fig12_numbers",
     "gap_case_drive",
     "gap_step_drive",
+    "hub_equilibrium_residual",
     "lever_drive",
     "load_explorer_surface",
     "load_potentials",
     "loss_distribution",
+    "play_reset_pressure",
     "potential_effects",
     "potential_variants",
     "predict_losses",
+    "shift_form_difference",
     "step_numbers",
     "step_steer_test",
     "stiffness_for_share",
     "summarise",
+    "surface_check_table",
+    "transfer_function_curves",
+    "variation_band",
     "vehicle_variant",
     "waterfall_frame",
     "with_levers",
@@ -1007,6 +1059,579 @@ def chassis_shares(energy: pd.Series) -> ChassisShares:
     diff = total / float(energy["drive"] - energy["damper_recovered"])
     batt = total / float(energy["battery"] - energy["damper_recovered"])
     return ChassisShares(chassis, diff, batt, total)
+
+
+class VariationBand(NamedTuple):
+    """Fig. 12 with the range over the one-at-a-time variations of the assumed parameters.
+
+    Attributes
+    ----------
+    groups : pandas.DataFrame
+        One row per group of :data:`DISTRIBUTION_GROUPS`: ``baseline [%]``, ``min [%]``,
+        ``max [%]`` (the range over the baseline and the variations) and ``paper [%]``
+        (NaN where the paper gives no value), shares of the chassis losses.
+    share_low, share_high : float
+        Range of the chassis share of the battery's energy over the baseline and the
+        variations [%].
+    """
+
+    groups: pd.DataFrame
+    share_low: float
+    share_high: float
+
+
+def variation_band(runs: pd.DataFrame, paper: Mapping[str, float]) -> VariationBand:
+    """The range of Fig. 12 over the parameter variations of a drive table.
+
+    Parameters
+    ----------
+    runs : pandas.DataFrame
+        One row per drive, with the columns ``study`` (``"baseline"`` for the one
+        baseline row, ``"parameter"`` for the variations), ``share, battery [%]`` and
+        ``<group> [%]`` for every group of :data:`DISTRIBUTION_GROUPS`.
+    paper : mapping
+        The paper's share of each group it gives [-].
+    """
+    variation = runs[runs["study"] == "parameter"]
+    base_row = runs[runs["study"] == "baseline"].iloc[0]
+    groups = list(DISTRIBUTION_GROUPS)
+    band = pd.DataFrame({
+        "baseline [%]": [base_row[f"{g} [%]"] for g in groups],
+        "min [%]": [min(base_row[f"{g} [%]"], variation[f"{g} [%]"].min()) for g in groups],
+        "max [%]": [max(base_row[f"{g} [%]"], variation[f"{g} [%]"].max()) for g in groups],
+        "paper [%]": [100 * paper[g] if g in paper else np.nan for g in groups],
+    }, index=pd.Index(groups, name="group"))  # fmt: skip
+    share_low = min(base_row["share, battery [%]"], variation["share, battery [%]"].min())
+    share_high = max(base_row["share, battery [%]"], variation["share, battery [%]"].max())
+    return VariationBand(band, share_low, share_high)
+
+
+def surface_check_table(
+    surface: pd.DataFrame, combinations: list[Mapping], drives: list[DriveSummary]
+) -> pd.DataFrame:
+    """The response surface of the explorer against whole drives.
+
+    Parameters
+    ----------
+    surface : pandas.DataFrame
+        The response surface (:func:`load_explorer_surface`).
+    combinations : list of mapping
+        Each with ``road_class``, ``style`` and any of :data:`EXPLORER_LEVERS` (SI).
+    drives : list of DriveSummary
+        The whole drive of each combination (:func:`lever_drive`).
+
+    Returns
+    -------
+    pandas.DataFrame
+        One row per combination, indexed by its settings: the chassis share of the
+        battery's energy driven and predicted by the surface [%], and for every group of
+        :data:`DISTRIBUTION_GROUPS` the driven minus the predicted share [percentage
+        points].
+    """
+    rows = []
+    for combo, drive in zip(combinations, drives, strict=True):
+        kwargs = {k: v for k, v in combo.items() if k in EXPLORER_LEVERS}
+        predicted = predict_losses(
+            surface, road_class=combo["road_class"], style=combo["style"], **kwargs
+        )
+        chassis = predicted[[*drive.chassis_losses.index]].copy()
+        chassis["dampers"] -= predicted["damper_recovered"]
+        row = {
+            "case": ", ".join(
+                f"{k}={v:g}" if not isinstance(v, str) else f"{k}={v}" for k, v in combo.items()
+            )
+        }
+        row["battery share, driven [%]"] = 100 * drive.battery_share
+        row["battery share, surface [%]"] = (
+            100 * chassis.sum() / (predicted["battery"] - predicted["damper_recovered"])
+        )
+        driven, surfaced = loss_distribution(drive.chassis_losses), loss_distribution(chassis)
+        for g in driven.index:
+            row[f"{g}: driven - surface [points]"] = 100 * (driven[g] - surfaced[g])
+        rows.append(row)
+    return pd.DataFrame(rows).set_index("case")
+
+
+# --- The component sub-models of Section 3.2: wheel bearing, drive shaft, brake caliper ---
+
+
+@dataclass(frozen=True)
+class WheelLoadCase:
+    """A sweep of the forces on one front-left wheel and the loads they put on its
+    bearing (Fig. 2, Eqs. 8-10).
+
+    Attributes
+    ----------
+    acceleration : ndarray
+        The swept acceleration [g] (lateral: < 0 the left wheel is the outer wheel;
+        longitudinal: the deceleration, >= 0).
+    vertical_force, lateral_force, longitudinal_force : ndarray
+        Wheel forces of the road on the tyre [N] (ISO-W; lateral outboard positive).
+    brake_force_x, brake_force_z : ndarray
+        Force of the pads on the disc in the hub frame [N] (zero when not braking).
+    loads : BearingLoads
+        The row loads and the drag torque of the bearing
+        (:func:`chassis_lib.losses.bearing.bearing_loads`).
+    """
+
+    acceleration: np.ndarray
+    vertical_force: np.ndarray
+    lateral_force: np.ndarray
+    longitudinal_force: np.ndarray
+    brake_force_x: np.ndarray
+    brake_force_z: np.ndarray
+    loads: BearingLoads
+
+
+def cornering_load_case(
+    hub: WheelBearing,
+    *,
+    static_wheel_load: float,
+    lateral_transfer_per_g: float,
+    max_acceleration: float,
+    n_points: int,
+) -> WheelLoadCase:
+    """Steady cornering of the front-left wheel over a lateral acceleration sweep.
+
+    Parameters
+    ----------
+    hub : WheelBearing
+    static_wheel_load : float
+        Static load of the wheel [N].
+    lateral_transfer_per_g : float
+        Lateral load transfer of the wheel per g of lateral acceleration [N].
+    max_acceleration : float
+        The sweep runs from ``-max_acceleration`` to ``+max_acceleration`` [g].
+    n_points : int
+        Points of the sweep.
+
+    Returns
+    -------
+    WheelLoadCase
+        In a right turn (``a_y < 0``) the left wheel is the outer wheel and carries more;
+        its load is clipped at zero (lift-off). The lateral force is proportional to the
+        wheel's load, ``F_y = F_z a_y`` (outboard positive).
+    """
+    a_y = np.linspace(-max_acceleration, max_acceleration, n_points)
+    fz = np.clip(static_wheel_load - lateral_transfer_per_g * a_y, 0.0, None)
+    fy = fz * a_y
+    zero = np.zeros_like(a_y)
+    loads = bearing_loads(hub, vertical_force=fz, lateral_force=fy)
+    return WheelLoadCase(a_y, fz, fy, zero, zero, zero, loads)
+
+
+def braking_load_case(
+    hub: WheelBearing,
+    caliper: CaliperDrag,
+    *,
+    static_wheel_load: float,
+    longitudinal_transfer_per_g: float,
+    max_acceleration: float,
+    n_points: int,
+) -> WheelLoadCase:
+    """Straight braking of the front-left wheel over a deceleration sweep.
+
+    Parameters
+    ----------
+    hub : WheelBearing
+    caliper : CaliperDrag
+        The brake whose pads carry the braking torque (effective radius, caliper angle).
+    static_wheel_load : float
+        Static load of the wheel [N].
+    longitudinal_transfer_per_g : float
+        Longitudinal load transfer to the front wheel per g of deceleration [N].
+    max_acceleration : float
+        The sweep runs from 0 to ``max_acceleration`` of deceleration [g].
+    n_points : int
+        Points of the sweep.
+
+    Returns
+    -------
+    WheelLoadCase
+        ``F_x = -F_z a_x``; the braking torque ``-F_x r_stat`` acts at the caliper
+        (:func:`chassis_lib.losses.brake.caliper_force_on_disc`).
+    """
+    a_x = np.linspace(0.0, max_acceleration, n_points)
+    fz = static_wheel_load + longitudinal_transfer_per_g * a_x
+    fx = -fz * a_x
+    fbx, fbz = caliper_force_on_disc(
+        -fx * hub.static_radius, caliper.effective_radius, caliper.caliper_angle
+    )
+    loads = bearing_loads(
+        hub, vertical_force=fz, longitudinal_force=fx, brake_force_x=fbx, brake_force_z=fbz
+    )
+    return WheelLoadCase(a_x, fz, np.zeros_like(a_x), fx, fbx, fbz, loads)
+
+
+def hub_equilibrium_residual(
+    hub: WheelBearing, cornering: WheelLoadCase, braking: WheelLoadCase
+) -> float:
+    """The largest force [N] the row loads leave unbalanced on the hub over both sweeps:
+    the forces along z' (cornering) and x' (braking), and the moments about the bearing
+    centre c (Eqs. 8-9) divided by the row spacing ``a_bearing``. Zero up to rounding
+    when the row loads are right."""
+    a, s, r = hub.pressure_centre_distance, hub.bearing_offset, hub.static_radius
+    sb = hub.brake_offset
+    corner, fz, fy = cornering.loads, cornering.vertical_force, cornering.lateral_force
+    brake, fx, fbx = braking.loads, braking.longitudinal_force, braking.brake_force_x
+    force_z = corner.radial_outboard_z + corner.radial_inboard_z + fz
+    moment_x = fy * r + fz * s + (corner.radial_outboard_z - corner.radial_inboard_z) * a / 2
+    force_x = brake.radial_outboard_x + brake.radial_inboard_x + fx + fbx
+    moment_z = -fx * s - fbx * sb - (brake.radial_outboard_x - brake.radial_inboard_x) * a / 2
+    return float(
+        max(
+            np.abs(force_z).max(),
+            np.abs(moment_x).max() / a,
+            np.abs(force_x).max(),
+            np.abs(moment_z).max() / a,
+        )
+    )
+
+
+@dataclass(frozen=True)
+class ArticulationSweeps:
+    """The joint angles of the drive shaft over the wheel travel and over the steer
+    (Fig. 3, Eqs. 11-12).
+
+    Attributes
+    ----------
+    travel : ndarray
+        Vertical wheel travel of the first sweep [m], bump positive (no steer).
+    over_travel : JointAngles
+        The angles over ``travel``.
+    steer : ndarray
+        Wheel steer angle of the second sweep [rad].
+    levels : ndarray
+        The three wheel travels of the steer sweep [m]: -1/2, 0 and +1/2 of the largest.
+    over_steer : JointAngles
+        The angles over ``steer`` (columns) at each of ``levels`` (rows).
+    """
+
+    travel: np.ndarray
+    over_travel: JointAngles
+    steer: np.ndarray
+    levels: np.ndarray
+    over_steer: JointAngles
+
+    @property
+    def design(self) -> int:
+        """Index of the design position (zero travel) in ``travel`` (odd ``n_points``)."""
+        return self.travel.size // 2
+
+
+def articulation_sweeps(
+    shaft: DriveShaft, *, max_wheel_travel: float, max_steer: float, n_points: int
+) -> ArticulationSweeps:
+    """The articulation angles of both joints over the wheel travel (no steer) and over
+    the steer at three wheel travels.
+
+    Parameters
+    ----------
+    shaft : DriveShaft
+    max_wheel_travel : float
+        The travel sweep runs from ``-max_wheel_travel`` to ``+max_wheel_travel`` [m].
+    max_steer : float
+        The steer sweep runs from ``-max_steer`` to ``+max_steer`` [rad].
+    n_points : int
+        Points of each sweep.
+    """
+    travel = np.linspace(-max_wheel_travel, max_wheel_travel, n_points)
+    steer = np.linspace(-max_steer, max_steer, n_points)
+    levels = np.array([-0.5, 0.0, 0.5]) * max_wheel_travel
+    return ArticulationSweeps(
+        travel=travel,
+        over_travel=articulation_angles(shaft, wheel_travel=travel),
+        steer=steer,
+        levels=levels,
+        over_steer=articulation_angles(shaft, wheel_travel=levels[:, None], steer=steer[None, :]),
+    )
+
+
+def shift_form_difference(
+    shaft: DriveShaft, joint: str, angles, reference_angle: float, *, n_grid: int = 15
+) -> float:
+    """The largest difference [-] of a joint's efficiency between the paper's *parallel*
+    shift with speed and torque (Eqs. 13-14) and a shift *proportional to the loss*
+    that agrees with it at ``reference_angle``.
+
+    Parameters
+    ----------
+    shaft : DriveShaft
+    joint : str
+        ``"tripod"`` or ``"ball"``.
+    angles : array_like
+        Articulation angles [rad] over which the difference is taken.
+    reference_angle : float
+        Angle of the measurements behind the shift (ref. [14] of tum2016: 7 deg) [rad].
+    n_grid : int
+        Points of the speed and of the torque grid over the shaft's assumed range of
+        Eqs. 13-14 (``min_speed``-``max_speed``, ``min_torque``-``max_torque``).
+    """
+    speeds = np.linspace(shaft.min_speed, shaft.max_speed, n_grid)
+    torques = np.linspace(shaft.min_torque, shaft.max_torque, n_grid)
+    phi = np.asarray(angles)[:, None, None]
+    base = joint_efficiency(shaft, joint, phi)
+    parallel = joint_efficiency(shaft, joint, phi, torques[None, None, :], speeds[None, :, None])
+    at_reference = joint_efficiency(shaft, joint, reference_angle)
+    shifted = joint_efficiency(
+        shaft, joint, reference_angle, torques[None, None, :], speeds[None, :, None]
+    )
+    proportional = 1 - (1 - base) * (1 - shifted) / (1 - at_reference)
+    return float(np.abs(parallel - proportional).max())
+
+
+@dataclass(frozen=True)
+class TransferFunctionCurves:
+    """The transfer function of the caliper (Table 2, Fig. 7): overlap of disc and pad to
+    residual torque, loaded from zero on both sides, and a load-unload-reload loop.
+
+    Attributes
+    ----------
+    overlap : ndarray
+        Overlap of the monotonic loading [m].
+    piston_side, finger_side : ndarray
+        Residual torque along it [N m], piston-side and finger-side pad.
+    loop_overlap : ndarray
+        The loop's path [m]: up to the peak, back to zero, up again (three equal parts).
+    loop_torque : ndarray
+        Piston-side residual torque along the loop [N m].
+    table2_overlap, table2_torque : ndarray
+        The four points of Table 2 [m, N m]: the ends of the caliper seal's and of the
+        piston seal's elastic range and end stop.
+    """
+
+    overlap: np.ndarray
+    piston_side: np.ndarray
+    finger_side: np.ndarray
+    loop_overlap: np.ndarray
+    loop_torque: np.ndarray
+    table2_overlap: np.ndarray
+    table2_torque: np.ndarray
+
+    @property
+    def loop_points(self) -> int:
+        """Points of each part of the loop (loading, unloading, reloading)."""
+        return self.loop_overlap.size // 3
+
+    @property
+    def loop_area(self) -> float:
+        """Area of the load-unload loop [N m x m] (trapezoids): the work of the sliding
+        seals, in torque times overlap (over ``torque_per_force``: joules)."""
+        n = self.loop_points
+        loop, path = self.loop_torque, self.loop_overlap
+        return float(np.sum(0.5 * (loop[1 : 2 * n] + loop[: 2 * n - 1]) * np.diff(path[: 2 * n])))
+
+
+def transfer_function_curves(
+    caliper: CaliperDrag,
+    *,
+    max_overlap: float = 7e-3,
+    n_points: int = 7001,
+    loop_peak: float = 400e-6,
+    loop_points: int = 500,
+) -> TransferFunctionCurves:
+    """The transfer function of Fig. 7 on both sides and a hysteresis loop of the
+    piston side (:func:`chassis_lib.losses.brake.transfer_function`).
+
+    Parameters
+    ----------
+    caliper : CaliperDrag
+    max_overlap : float
+        Largest overlap of the monotonic loading [m].
+    n_points : int
+        Points of the monotonic loading.
+    loop_peak : float
+        Peak overlap of the loop [m].
+    loop_points : int
+        Points of each part of the loop.
+    """
+    path = np.linspace(0.0, max_overlap, n_points)
+    up = np.linspace(0.0, loop_peak, loop_points)
+    loop_path = np.concatenate([up, up[::-1], up])
+    return TransferFunctionCurves(
+        overlap=path,
+        piston_side=transfer_function(caliper, path),
+        finger_side=transfer_function(caliper, path, side="finger"),
+        loop_overlap=loop_path,
+        loop_torque=transfer_function(caliper, loop_path),
+        table2_overlap=np.array([caliper.caliper_seal_deformation, caliper.caliper_end_stop,
+                                 caliper.piston_seal_deformation, caliper.piston_end_stop]),
+        table2_torque=np.array([caliper.caliper_seal_torque, caliper.caliper_seal_torque,
+                                caliper.piston_seal_torque, caliper.piston_seal_torque]),
+    )  # fmt: skip
+
+
+@dataclass(frozen=True)
+class DiscRotationStudy:
+    """Disc rotations after a brake application (Fig. 8), with the disc tilted by the
+    torque on the upright (Eq. 16) and without.
+
+    Attributes
+    ----------
+    caliper : CaliperDrag
+        The brake.
+    upright_torque_x, upright_torque_z : float
+        Torques on the upright [N m] (:func:`chassis_lib.losses.brake.upright_torque`).
+    tilt_x, tilt_z : float
+        Tilt of the disc [rad] (:func:`chassis_lib.losses.brake.disc_tilt`).
+    angles : ndarray
+        Disc rotation of the run [rad], ``n_rotations`` turns.
+    points_per_rotation : int
+    start : ndarray
+        Caliper state before the application.
+    state : ndarray
+        Caliper state after the application and release.
+    disc_runout, thickness_variation : float
+        Amplitudes of the disc's run-out and thickness variation [m].
+    run, flat : RotationResult
+        The rotations with the tilt and without it.
+    """
+
+    caliper: CaliperDrag
+    upright_torque_x: float
+    upright_torque_z: float
+    tilt_x: float
+    tilt_z: float
+    angles: np.ndarray
+    points_per_rotation: int
+    start: np.ndarray
+    state: np.ndarray
+    disc_runout: float
+    thickness_variation: float
+    run: RotationResult
+    flat: RotationResult
+
+    @property
+    def n_rotations(self) -> int:
+        """Disc rotations of the run."""
+        return self.angles.size // self.points_per_rotation
+
+    @property
+    def last(self) -> slice:
+        """The points of the last (settled) rotation."""
+        return slice(-self.points_per_rotation, None)
+
+    @property
+    def settled(self) -> np.ndarray:
+        """Residual torque over the last rotation [N m]."""
+        return self.run.torque[self.last]
+
+    @property
+    def first(self) -> np.ndarray:
+        """Residual torque over the first rotation [N m]."""
+        return self.run.torque[: self.points_per_rotation]
+
+    @property
+    def rise_points(self) -> int:
+        """Points of the settled rotation from its lowest to its highest torque (the
+        rise; the fall takes the rest of the turn)."""
+        settled = self.settled
+        return (int(np.argmax(settled)) - int(np.argmin(settled))) % self.points_per_rotation
+
+    def rotation(self, state) -> RotationResult:
+        """The rotation of this study (same angles, tilt, run-out and thickness
+        variation) from another caliper ``state``."""
+        return residual_torque_over_rotation(
+            self.caliper, self.angles, state=state, tilt_x=self.tilt_x, tilt_z=self.tilt_z,
+            disc_runout=self.disc_runout, thickness_variation=self.thickness_variation,
+        )  # fmt: skip
+
+
+def disc_rotation_study(
+    caliper: CaliperDrag,
+    hub: WheelBearing,
+    *,
+    vertical_force: float,
+    lateral_force: float,
+    pressure: float,
+    disc_runout: float,
+    thickness_variation: float,
+    n_rotations: int,
+    points_per_rotation: int,
+    initial_play: float = 300e-6,
+) -> DiscRotationStudy:
+    """The residual torque over ``n_rotations`` disc turns after a brake application at
+    ``pressure`` (Fig. 8), the disc tilted by the wheel forces (Eq. 16) and untilted.
+
+    Parameters
+    ----------
+    caliper : CaliperDrag
+    hub : WheelBearing
+        Static radius and bearing offset of the lever arms of Eq. 16.
+    vertical_force, lateral_force : float
+        Wheel forces [N] (cornering, outer wheel: lateral force inboard, negative).
+    pressure : float
+        Brake pressure of the application [Pa].
+    disc_runout, thickness_variation : float
+        Amplitudes of the disc's lateral run-out and thickness variation [m].
+    n_rotations, points_per_rotation : int
+        Disc turns of the run and points per turn.
+    initial_play : float
+        Play of both pads before the application [m].
+    """
+    t_x, t_z = upright_torque(
+        vertical_force=vertical_force,
+        lateral_force=lateral_force,
+        static_radius=hub.static_radius,
+        bearing_offset=hub.bearing_offset,
+    )
+    tilt_x, tilt_z = disc_tilt(caliper, t_x, t_z)
+    angles = np.linspace(
+        0.0, 2 * np.pi * n_rotations, points_per_rotation * n_rotations, endpoint=False
+    )
+    start = initial_state(initial_play, initial_play)
+    after = apply_brake(caliper, start, pressure)
+    surface = {"disc_runout": disc_runout, "thickness_variation": thickness_variation}
+    run = residual_torque_over_rotation(
+        caliper, angles, state=after, tilt_x=float(tilt_x), tilt_z=float(tilt_z), **surface
+    )
+    flat = residual_torque_over_rotation(caliper, angles, state=after, **surface)
+    return DiscRotationStudy(
+        caliper=caliper, upright_torque_x=float(t_x), upright_torque_z=float(t_z),
+        tilt_x=float(tilt_x), tilt_z=float(tilt_z), angles=angles,
+        points_per_rotation=points_per_rotation, start=start, state=after,
+        disc_runout=disc_runout, thickness_variation=thickness_variation,
+        run=run, flat=flat,
+    )  # fmt: skip
+
+
+class ApplicationDrag(NamedTuple):
+    """Mean residual torque after brake applications at increasing pressure (Fig. 9).
+
+    Attributes
+    ----------
+    pressure : ndarray
+        Application pressures [Pa].
+    first_rotation : ndarray
+        Mean residual torque over the first disc turn after the release [N m].
+    settled : ndarray
+        Mean residual torque over the last turn of the run [N m].
+    """
+
+    pressure: np.ndarray
+    first_rotation: np.ndarray
+    settled: np.ndarray
+
+
+def drag_after_application(study: DiscRotationStudy, pressures) -> ApplicationDrag:
+    """The residual torque after applying the brake at each of ``pressures`` [Pa] from
+    the study's state before its application, over the study's rotations (tilt,
+    run-out and thickness variation of Fig. 8)."""
+    caliper = study.caliper
+    pressures = np.asarray(pressures, dtype=float)
+    settled = np.empty_like(pressures)
+    first = np.empty_like(pressures)
+    for k, pressure in enumerate(pressures):
+        result = study.rotation(apply_brake(caliper, study.start, pressure))
+        settled[k] = result.torque[study.last].mean()
+        first[k] = result.torque[: study.points_per_rotation].mean()
+    return ApplicationDrag(pressures, first, settled)
+
+
+def play_reset_pressure(caliper: CaliperDrag) -> float:
+    """Brake pressure [Pa] above which an application resets the play: the piston force
+    exceeds the piston seal's friction (Fig. 9)."""
+    return caliper.piston_seal_torque / caliper.torque_per_force / caliper.piston_area
 
 
 if __name__ == "__main__":  # pragma: no cover - the surface is built by hand

@@ -19,6 +19,8 @@ paper_figures
 stefanow2025, centramatic, tum2016
     Each paper's static figures and widget explorer, drawing what
     :mod:`chassis_lib.studies` computes.
+tum2016_verification
+    The figures of :mod:`chassis_lib.studies.tum2016_verification`.
 comparison
     The three vehicles' ledgers side by side (:mod:`chassis_lib.studies.comparison`).
 

@@ -1,4 +1,4 @@
-"""Figures and the explorer of the centramatic quarter truck (report Figs. 10-11).
+"""Figures and the explorer of the centramatic quarter truck (report Figs. 5, 10-11).
 
 :func:`plot_wheel_end_comparison` draws the velocity difference across the drive wheel
 end's shock absorber without and with a balancer, from
@@ -7,7 +7,9 @@ end's shock absorber without and with a balancer, from
 :func:`quarter_truck_explorer` wires both to ipywidgets sliders through
 :func:`chassis_lib.viz.explorer.image_explorer`. ipywidgets is imported only by
 :func:`quarter_truck_explorer`; its sliders are in the report's mph and oz and convert to
-SI at that edge.
+SI at that edge. :func:`plot_damper_curve` draws the assumed damper curve of Fig. 5, and
+:func:`plot_saving_sweeps` the truck's saving over speed, imbalance and damper degradation
+(:mod:`chassis_lib.studies.centramatic`'s sweeps beyond the report's one point).
 """
 
 from __future__ import annotations
@@ -15,16 +17,29 @@ from __future__ import annotations
 import dataclasses
 
 import numpy as np
+import pandas as pd
 
-from chassis_lib.studies.centramatic import savings_sweep, wheel_end_comparison
-from chassis_lib.units import to_si
+from chassis_lib.studies.centramatic import (
+    BalancerBreakEven,
+    damper_law_force,
+    savings_sweep,
+    wheel_end_comparison,
+)
+from chassis_lib.suspension import DamperCurve
+from chassis_lib.units import from_si, to_si
 from chassis_lib.validation import require_real
-from chassis_lib.vehicles.quarter_truck import QuarterTruckResult, load_quarter_truck
+from chassis_lib.vehicles.quarter_truck import (
+    QuarterTruckParameters,
+    QuarterTruckResult,
+    load_quarter_truck,
+)
 from chassis_lib.viz.explorer import animated_legend, fit_limits, image_explorer, set_limits
 
 __all__ = [
     "DV_MIN_SPAN",
     "WheelEndArtists",
+    "plot_damper_curve",
+    "plot_saving_sweeps",
     "plot_wheel_end_comparison",
     "quarter_truck_explorer",
 ]
@@ -270,3 +285,234 @@ def quarter_truck_explorer(
         return update
 
     return image_explorer(controls, draw)
+
+
+def plot_damper_curve(
+    axes,
+    curve: DamperCurve,
+    *,
+    source_table: pd.DataFrame,
+    study_velocity: float,
+    plot_velocity: float,
+    damper_degradation: float,
+    steer_factor: float,
+) -> None:
+    """Draw the assumed damper curve of Fig. 5: coefficient b(dv) and force F = dv b(dv).
+
+    Left, the damping coefficient: interpolated in the table range, extrapolated
+    linearly outside it (dashed), the table points and the degressive law's F/v
+    (:func:`~chassis_lib.studies.centramatic.damper_law_force`). Right, the force as
+    tabulated, degraded (drive, trailer) and degraded with the steer axle's factor, the
+    law and the Project Chrono table it comes from. Both shade the velocities the study
+    reaches and mark the table's edges.
+
+    Parameters
+    ----------
+    axes : sequence of two matplotlib Axes
+        Coefficient and force.
+    curve : DamperCurve
+        From :func:`~chassis_lib.suspension.load_damper_curve` (with its table).
+    source_table : pandas.DataFrame
+        The Chrono MAN Kat1 table, columns ``velocity_m_s`` [m/s] and ``force_N`` [N]
+        (unscaled: drawn times the curve's ``scale``).
+    study_velocity : float
+        Largest |dv| the scenario reaches [m/s] (shaded).
+    plot_velocity : float
+        Half-width of the drawn velocity range [m/s] > 0.
+    damper_degradation : float
+        Damping degradation of the scenario [-] in [0, 1).
+    steer_factor : float
+        The steer axle's factor on the curve [-].
+    """
+    plot_velocity = require_real("plot_velocity", plot_velocity, low=0.0, low_open=True)
+    ax, bx = axes
+    dv = np.linspace(-plot_velocity, plot_velocity, 1601)
+    inside = np.abs(dv) <= curve.extrapolation_limit
+    coefficient = curve.coefficient(dv)
+    ax.plot(dv[inside], coefficient[inside] / 1e3, "C0", label="bCurve, interpolated (table range)")
+    for side in (dv < -curve.extrapolation_limit, dv > curve.extrapolation_limit):
+        ax.plot(
+            dv[side],
+            coefficient[side] / 1e3,
+            "C0--",
+            label="linear extrapolation" if side[-1] else None,
+        )
+    ax.plot(
+        curve.velocities, curve.coefficients / 1e3, "ko", ms=4, label="table (sampled MAN Kat1 law)"
+    )
+    law = damper_law_force(curve, dv)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        ax.plot(dv, law / dv / 1e3, color="0.6", lw=1, label="degressive law F/v")
+    for axis in (ax, bx):
+        axis.axvspan(
+            -study_velocity, study_velocity, color="C1", alpha=0.2, label="|dv| of the study"
+        )
+        axis.axvline(-curve.extrapolation_limit, color="0.5", ls=":", lw=1)
+        axis.axvline(curve.extrapolation_limit, color="0.5", ls=":", lw=1)
+        axis.set_xlabel("velocity difference dv [m/s] (> 0: extension)")
+        axis.grid(True, alpha=0.3)
+    ax.set(
+        ylabel="damping coefficient b(dv) [kN s/m]",
+        title="Fig. 5: damping coefficient (assumed curve)",
+        ylim=(0.0, None),
+    )
+    ax.legend(fontsize=8)
+    for factor, label in (
+        (1.0, "curve as tabulated"),
+        (1.0 - damper_degradation, f"drive/trailer, {100 * damper_degradation:g} % degraded"),
+        (steer_factor * (1.0 - damper_degradation), f"steer (x {steer_factor:g}), degraded"),
+    ):
+        bx.plot(dv, curve.force(dv, factor=factor) / 1e3, label=label)
+    bx.plot(dv, law / 1e3, color="0.6", lw=1, label="degressive law (not extrapolated)")
+    near = source_table[np.abs(source_table["velocity_m_s"]) <= plot_velocity]
+    bx.plot(
+        near["velocity_m_s"],
+        curve.scale * near["force_N"] / 1e3,
+        "ks",
+        ms=4,
+        mfc="none",
+        label="Chrono MAN Kat1 table",
+    )
+    bx.set(ylabel="damper force F = dv b(dv) [kN]", title="force and the factors of Sections 2.2-3")
+    bx.legend(fontsize=8)
+
+
+def plot_saving_sweeps(
+    axes,
+    *,
+    by_speed: pd.DataFrame,
+    by_wide_speed: pd.DataFrame,
+    by_imbalance: pd.DataFrame,
+    by_degradation: pd.DataFrame,
+    band: pd.DataFrame,
+    closed_speeds,
+    closed_power,
+    break_even: BalancerBreakEven,
+    report_saving: float,
+    report_truck_power: float,
+    truck: QuarterTruckParameters | None = None,
+) -> None:
+    """Draw the truck's saving over speed, imbalance and degradation, and its powers.
+
+    Four panels: the saving over speed with the uncertainty band (and the speeds beyond
+    the simulated range, open markers); over the imbalance, with the fitted
+    ``a + b m^2`` extrapolated to its zero; over the damper degradation; and the mean
+    powers over speed (closed-form damping, the damping the balancers save, the rolling
+    resistance they add) against the report's saving. Speeds in mph, masses in oz.
+
+    Parameters
+    ----------
+    axes : 2x2 array of matplotlib Axes
+    by_speed, by_wide_speed, by_imbalance, by_degradation : pandas.DataFrame
+        :func:`~chassis_lib.studies.centramatic.savings_sweep` over ``"speed"`` [m/s]
+        (the simulated range and beyond it), ``"imbalance"`` [kg] and
+        ``"damper_degradation"`` [-].
+    band : pandas.DataFrame
+        :func:`~chassis_lib.studies.centramatic.uncertainty_band` (saving [-] over speed).
+    closed_speeds, closed_power : array_like
+        Speeds [m/s] and :func:`~chassis_lib.studies.centramatic.closed_form_damping_power`
+        [W] at them.
+    break_even : BalancerBreakEven
+        From :func:`~chassis_lib.studies.centramatic.balancer_break_even`.
+    report_saving : float
+        The report's saving [%] (Table 1), quoted in a title.
+    report_truck_power : float
+        The report's saving as a mean power of the whole truck [W].
+    truck : QuarterTruckParameters, optional
+        The truck of the sweeps (its report point is marked); ``None`` loads
+        ``data/centramatic``.
+    """
+    truck = load_quarter_truck() if truck is None else truck
+    report_mph = from_si(truck.speed, "mph")
+    imbalance_oz = from_si(truck.imbalance, "oz")
+    speeds_mph = from_si(by_speed.index.to_numpy(), "mph")
+    wide_mph = from_si(by_wide_speed.index.to_numpy(), "mph")
+    scales = band["damper_scale"].columns
+    factors = band["tyre_stiffness_factor"].columns
+    ax, bx, cx, dx = axes[0, 0], axes[0, 1], axes[1, 0], axes[1, 1]
+    ax.fill_between(
+        from_si(band.index.to_numpy(), "mph"),
+        100 * band.min(axis=1),
+        100 * band.max(axis=1),
+        color="C0",
+        alpha=0.2,
+        label=f"damper x{min(scales):g}-{max(scales):g}, k_z x{min(factors):g}-{max(factors):g}",
+    )
+    ax.plot(speeds_mph, 100 * by_speed["saving"], "C0o-", ms=3, label="simulation (report inputs)")
+    ax.plot(
+        wide_mph,
+        100 * by_wide_speed["saving"],
+        "C0o--",
+        ms=3,
+        mfc="none",
+        label=f"beyond {np.max(speeds_mph):g} mph",
+    )
+    ax.axvline(report_mph, color="0.5", ls=":")
+    ax.axhline(0.0, color="0.3", lw=0.8)
+    ax.set(
+        xlabel="truck speed [mph]",
+        ylabel="saving (W_o - W_n) / W_o [%]",
+        title=f"over speed (report: {report_saving:+.2f} % at {report_mph:g} mph, off scale)",
+    )
+    ax.legend(fontsize=8)
+    imbalances_oz = from_si(by_imbalance.index.to_numpy(), "oz")
+    bx.plot(imbalances_oz, 100 * by_imbalance["saving"], "C1o-", ms=3, label="simulation")
+    break_even_oz = from_si(break_even.imbalance, "oz")
+    extended = np.linspace(0.0, max(np.max(imbalances_oz), 1.2 * break_even_oz), 200)
+    bx.plot(
+        extended,
+        100 * break_even.saving_at_imbalance(to_si(extended, "oz")),
+        "C1--",
+        lw=1,
+        label="a + b m^2, extrapolated",
+    )
+    bx.axvline(imbalance_oz, color="0.5", ls=":")
+    bx.axhline(0.0, color="0.3", lw=0.8)
+    bx.set(
+        xlabel="imbalance per wheel end [oz]",
+        ylabel="saving [%]",
+        title=f"over the imbalance ({report_mph:g} mph)",
+    )
+    bx.legend(fontsize=8)
+    cx.plot(100 * by_degradation.index.to_numpy(), 100 * by_degradation["saving"], "C2o-", ms=3)
+    cx.axvline(100 * truck.damper_degradation, color="0.5", ls=":")
+    cx.set(
+        xlabel="damping degradation [%]",
+        ylabel="saving [%]",
+        title=f"over the damper degradation ({report_mph:g} mph, {imbalance_oz:g} oz)",
+    )
+    dx.semilogy(
+        from_si(np.asarray(closed_speeds, dtype=float), "mph"),
+        closed_power,
+        color="0.4",
+        label="closed form, linearised damper",
+    )
+    dx.semilogy(
+        speeds_mph,
+        by_speed["damping_saved_W"],
+        "C0o",
+        ms=3,
+        label="simulation: damping the balancers save",
+    )
+    dx.semilogy(wide_mph, by_wide_speed["damping_saved_W"], "C0o", ms=3, mfc="none")
+    dx.semilogy(
+        np.concatenate([speeds_mph, wide_mph]),
+        pd.concat([by_speed, by_wide_speed])["rolling_added_W"],
+        "C3-",
+        label="simulation: rolling resistance the balancers add",
+    )
+    dx.axhline(
+        report_truck_power,
+        color="0.3",
+        ls="--",
+        label=f"report's saving, {report_truck_power:,.0f} W",
+    )
+    dx.set(
+        xlabel="truck speed [mph]",
+        ylabel="truck mean power [W]",
+        title=f"the imbalance against the balancers' weight ({imbalance_oz:g} oz)",
+        ylim=(1e-3, 1e4),
+    )
+    dx.legend(fontsize=8)
+    for axis in axes.flat:
+        axis.grid(True, alpha=0.3)

@@ -5,7 +5,8 @@
 lock area, and :func:`truck_explorer` wires both to ipywidgets sliders (soil, beta_lr,
 R_D, mu_d) for use in Jupyter, through :func:`chassis_lib.viz.explorer.image_explorer`.
 ipywidgets is imported only by :func:`truck_explorer`, so the rest of the library does
-not need it.
+not need it. :func:`plot_pressure_sinkage_paths` draws the pressure-sinkage paths of
+Fig. 2 (front wheel, and rear wheel in its rut).
 """
 
 from __future__ import annotations
@@ -15,7 +16,7 @@ from dataclasses import dataclass, field
 import numpy as np
 import pandas as pd
 
-from chassis_lib.soil import soil_names
+from chassis_lib.soil import Soil, soil_names
 from chassis_lib.studies.stefanow2025 import EFFICIENCY_COLUMNS, torque_bias_curves
 from chassis_lib.validation import require_int
 from chassis_lib.vehicles.offroad_truck import LockedState, torque_bias_lock_range
@@ -27,6 +28,7 @@ __all__ = [
     "SLIPS",
     "Y_FIT",
     "TorqueBiasArtists",
+    "plot_pressure_sinkage_paths",
     "plot_torque_bias_curves",
     "truck_explorer",
 ]
@@ -244,3 +246,65 @@ def truck_explorer(
         return update
 
     return image_explorer(controls, draw)
+
+
+def plot_pressure_sinkage_paths(
+    ax,
+    paths: dict[str, pd.DataFrame],
+    printed: pd.DataFrame,
+    soil: Soil,
+    *,
+    width: float,
+    front_sinkage: float,
+    rear_sinkage: float,
+) -> None:
+    """Draw the pressure-sinkage paths of Fig. 2 on ``ax``, in cm and kPa.
+
+    Parameters
+    ----------
+    ax : matplotlib.axes.Axes
+        Where to draw.
+    paths : dict
+        Label -> path, exactly two (:func:`chassis_lib.soil.pressure_sinkage_path`: ``branch``
+        ``"loading"``/``"unloading"``, ``sinkage`` [m], ``pressure`` [Pa]), the front
+        wheel first (blue), then the rear wheel in the rut (red); loading solid,
+        unloading dashed.
+    printed : pandas.DataFrame
+        The rear wheel's path with Eq. (14) as printed (reloading ``k_E z``); its loading
+        branch is drawn dotted up to ``front_sinkage``.
+    soil : Soil
+        The soil, for the primary curve (Eq. 1), drawn grey up to ``rear_sinkage``.
+    width : float
+        Plate (wheel) width of the primary curve [m].
+    front_sinkage, rear_sinkage : float
+        Sinkage of the front and rear wheel [m].
+    """
+    for (label, path), colour in zip(paths.items(), ("C0", "C3"), strict=True):
+        for branch, style in (("loading", "-"), ("unloading", "--")):
+            part = path[path["branch"] == branch]
+            ax.plot(
+                100 * part["sinkage"],
+                1e-3 * part["pressure"],
+                style,
+                color=colour,
+                label=f"{label}, {branch}",
+                zorder=3 if label == "front wheel" else 2,  # the rear reloads along its unloading
+            )
+    reload = printed[(printed["branch"] == "loading") & (printed["sinkage"] <= front_sinkage)]
+    ax.plot(
+        100 * reload["sinkage"],
+        1e-3 * reload["pressure"],
+        ":",
+        color="0.4",
+        label="Eq. (14) as printed, k_E z",
+    )
+    depth = np.linspace(0.0, rear_sinkage, 200)
+    ax.plot(
+        100 * depth,
+        1e-3 * soil.pressure(depth, width),
+        color="0.7",
+        lw=0.8,
+        zorder=0,
+        label="primary curve (Eq. 1)",
+    )
+    ax.set(xlabel="sinkage z [cm]", ylabel="pressure p [kPa]")
