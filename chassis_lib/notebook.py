@@ -3,13 +3,15 @@
 Every notebook's validation cell (the first code cell after its ``parameters`` cell)
 opens with one line::
 
-    check_parameters("tum2016/fig13_potentials", globals())
+    notebook_run = check_parameters("tum2016/fig13_potentials", globals())
 
 It checks every parameter against its declared type and range
 (``data/notebooks/<paper>.toml``, :mod:`chassis_lib.notebook_parameters`), in the order
 of the parameters cell, and writes the validated values back into the notebook's
 namespace: a bad value stops the run there, naming the parameter, its value and what is
-allowed. Besides, when the notebook runs in a kernel:
+allowed. (The result is assigned so that the cell shows nothing: a cell's last value
+would be displayed, and nbval compares what a cell displays.) Besides, when the
+notebook runs in a kernel:
 
 1. **Unknown names stop the run.** papermill injects the values of ``-p``/``-y``/``-r``
    in a cell of its own right after the ``parameters`` cell, and only warns about a name
@@ -106,8 +108,9 @@ def check_parameters(
 ) -> NotebookRun:
     """Stop on a parameter the notebook does not have; choose where its scorecard goes.
 
-    It is the notebook's validation cell: ``check_parameters("<paper>/<notebook>",
-    globals())`` (see the module docstring for what it checks and decides).
+    It is the notebook's validation cell: ``notebook_run =
+    check_parameters("<paper>/<notebook>", globals())`` (see the module docstring for
+    what it checks and decides).
 
     Parameters
     ----------

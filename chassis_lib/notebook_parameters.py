@@ -12,7 +12,8 @@ order of the notebook's ``parameters`` cell::
     scheduler = { kind = "scheduler" }
 
 The notebook's validation cell (the first code cell after its ``parameters`` cell) is
-generated from it: one call, ``check_parameters("tum2016/fig13_potentials", globals())``
+generated from it: one call,
+``notebook_run = check_parameters("tum2016/fig13_potentials", globals())``
 (:func:`chassis_lib.notebook.check_parameters`), which validates every declared parameter
 in the notebook's namespace with the matching :mod:`chassis_lib.validation` helper and
 writes the validated value back (a ``float`` for a real, a tuple for a list).

@@ -36,7 +36,7 @@ def key(path: Path) -> str:
 
 
 def generated_call(path: Path) -> str:
-    return f'check_parameters("{key(path)}", globals())'
+    return f'notebook_run = check_parameters("{key(path)}", globals())'
 
 
 @pytest.mark.parametrize("path", NOTEBOOKS, ids=key)
