@@ -1,10 +1,19 @@
 """Compiled fixed-step loop of the tum2016 two-track model (see :mod:`.two_track`).
 
-Everything here is plain numba on float arrays; :mod:`chassis_lib.vehicles.two_track`
-builds the arrays from the validated parameter objects and explains the model. Index
-constants (``P_*`` scalars, ``W_*`` per-wheel columns, ``B_*`` body state, ``R_*``
-recorded signals, ``E_*`` ledger channels) are module globals, which numba freezes as
-compile-time constants.
+Everything here is plain numba; :mod:`chassis_lib.vehicles.two_track` builds the inputs
+from the validated parameter objects and explains the model. The vehicle crosses into
+the loop as named structures (:class:`KernelParameters`, the scalars;
+:class:`WheelParameters`, the four wheels); the state and the outputs are float arrays
+indexed by module constants (``B_*`` body state, ``S_*`` wheel state, ``R_*`` / ``RW_*``
+recorded signals, ``E_*`` ledger channels), which numba freezes as compile-time
+constants.
+
+:func:`run` is one loop whose step is written in phases, each under a ``# ---`` heading:
+the standstill hold, the road, the suspension, the driver, toe and camber, the tyres,
+the wheel torques (drivetrain, brakes, bearings, caliper drag), the body's momentum
+balance, the integrator, the energy ledger, the record and the range check. (One
+function per phase was measured: 1.8x slower per drive as numba calls, 1.3x with numba's
+``inline="always"``, so the phases share one function's locals.)
 
 Wheel order: 0 front left, 1 front right, 2 rear left, 3 rear right. Body axes x
 forward, y left, z up (ISO 8855); tyre forces in the ISO-W axes of
