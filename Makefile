@@ -18,7 +18,7 @@ BIN := $(VENV)/bin
 PIP_VERSION := 26.3
 LOCK := requirements/lock.txt
 STAMP := $(VENV)/.installed
-# Hidden files and folders are left out: .ipynb_checkpoints and make notebooks' .papermill.
+# Hidden files and folders are left out: .ipynb_checkpoints and make notebooks' .papermill-*.
 NOTEBOOKS := $(shell find notebooks -name '*.ipynb' -not -path '*/.*' | sort)
 # Keep the kernel and Jupyter quiet and local (the kernel keeps its inline figure backend).
 export PYDEVD_DISABLE_FILE_VALIDATION := 1
@@ -92,13 +92,14 @@ browser: book
 lab-check: $(STAMP)
 	$(BIN)/python tools/lab_check.py notebooks --screenshots _build/lab-screenshots
 
-# Each notebook is executed into a copy in a hidden folder beside it (.papermill/) and
+# Each notebook is executed into a copy in a hidden folder of its own beside it
+# (.papermill-<notebook>/, so that two runs in one folder do not meet) and
 # renamed over the committed one only once papermill has finished: a rename within one
 # file system is atomic, so an interrupted or failed run (Ctrl-C, a cell that raises)
 # leaves the notebook exactly as it was, never with its outputs cleared.
 notebooks: $(STAMP)
 	@for nb in $(NOTEBOOKS); do \
-	  dir="$$(dirname "$$nb")"; work="$$dir/.papermill"; \
+	  dir="$$(dirname "$$nb")"; work="$$dir/.papermill-$$(basename "$$nb" .ipynb)"; \
 	  echo "papermill $$nb"; \
 	  trap 'rm -rf "$$work"' EXIT; \
 	  trap 'rm -rf "$$work"; exit 130' INT TERM; \

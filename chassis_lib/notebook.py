@@ -33,7 +33,7 @@ notebook runs in a kernel:
 
    a. the run option ``scorecard_dir`` (``-p scorecard_dir DIR``), created if missing;
    b. the working directory, for a run of the notebook's defaults in its own folder:
-      ``make notebooks`` (which writes the output into a hidden ``.papermill/`` copy
+      ``make notebooks`` (which writes the output into a hidden ``.papermill-<notebook>/`` copy
       beside the notebook and renames it over the notebook afterwards), nbval and
       JupyterLab, so that the committed scorecard beside the notebook is rewritten;
    c. the folder of papermill's output notebook: given by ``--inject-paths``

@@ -15,7 +15,13 @@ settings.register_profile("book", max_examples=200, deadline=None, derandomize=T
 settings.load_profile("book")
 
 NOTEBOOK_DIR = REPOSITORY_ROOT / "notebooks"
-NOTEBOOKS = sorted(p for p in NOTEBOOK_DIR.rglob("*.ipynb") if ".ipynb_checkpoints" not in p.parts)
+# Hidden folders are left out: .ipynb_checkpoints, and make notebooks' .papermill-*/
+# copies of a run in progress.
+NOTEBOOKS = sorted(
+    p
+    for p in NOTEBOOK_DIR.rglob("*.ipynb")
+    if not any(part.startswith(".") for part in p.relative_to(NOTEBOOK_DIR).parts)
+)
 
 
 def load_notebook(path: Path) -> dict:

@@ -120,21 +120,21 @@ def test_command_line_relative_output_and_cwd(tmp_path: Path) -> None:
 
 def test_make_notebooks_writes_beside_the_notebook_not_its_hidden_copy(tmp_path: Path) -> None:
     """make notebooks runs each notebook's defaults in its own folder into a hidden
-    .papermill/ copy, renamed over the notebook afterwards: the scorecard must go
+    .papermill-<notebook>/ copy, renamed over the notebook afterwards: the scorecard must go
     beside the notebook (the committed one), not into the copy's folder."""
     home = tmp_path / "paper"
-    (home / ".papermill").mkdir(parents=True)
+    (home / ".papermill-parameter_check").mkdir(parents=True)
     shutil.copy2(NOTEBOOK, home)
     done = run_cli(
         "--cwd",
         "paper",
         "paper/parameter_check.ipynb",
-        "paper/.papermill/parameter_check.ipynb",
+        "paper/.papermill-parameter_check/parameter_check.ipynb",
         cwd=tmp_path,
     )
     assert done.returncode == 0, done.stderr[-2000:]
     assert (home / SCORECARD).exists()
-    assert not (home / ".papermill" / SCORECARD).exists()
+    assert not (home / ".papermill-parameter_check" / SCORECARD).exists()
 
 
 def test_defaults_run_from_elsewhere_write_beside_the_output(tmp_path: Path) -> None:

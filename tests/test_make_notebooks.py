@@ -43,7 +43,7 @@ def test_an_interrupted_re_execution_leaves_the_notebook_as_it_was(tmp_path: Pat
     notebook = tmp_path / "slow.ipynb"
     before = _notebook(notebook, "print('fresh output')", "import time\ntime.sleep(120)")
     process = _make(notebook)
-    copy = tmp_path / ".papermill" / "slow.ipynb"
+    copy = tmp_path / ".papermill-slow" / "slow.ipynb"
     deadline = time.monotonic() + 120.0
     while time.monotonic() < deadline:  # until the first cell has run in the copy
         if copy.exists() and "fresh output" in copy.read_text(errors="replace"):
@@ -56,7 +56,7 @@ def test_an_interrupted_re_execution_leaves_the_notebook_as_it_was(tmp_path: Pat
     process.communicate(timeout=60)
     assert process.returncode != 0
     assert notebook.read_bytes() == before  # not truncated, outputs not cleared
-    assert not (tmp_path / ".papermill").exists()
+    assert not (tmp_path / ".papermill-slow").exists()
 
 
 @pytest.mark.skipif(not (REPOSITORY_ROOT / ".venv" / "bin" / "papermill").exists(),
@@ -71,7 +71,7 @@ def test_a_finished_re_execution_replaces_the_notebook(tmp_path: Path) -> None:
     assert process.returncode == 0, output
     cell = json.loads(notebook.read_text())["cells"][0]
     assert "".join(cell["outputs"][0]["text"]) == "fresh output\n"
-    assert not (tmp_path / ".papermill").exists()
+    assert not (tmp_path / ".papermill-quick").exists()
     process = _make(failing)
     output, _ = process.communicate(timeout=180)
     assert process.returncode != 0
