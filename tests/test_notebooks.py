@@ -78,10 +78,8 @@ def test_one_parameters_cell_validated_in_the_next_code_cell(notebook_path: Path
     assert notebook["cells"][index]["cell_type"] == "code"
     following = notebook["cells"][index + 1]
     assert following["cell_type"] == "code", "the cell after the parameters validates them"
-    # its declarations (data/notebooks/<paper>.toml) name every parameter:
-    # tests/test_declared_parameters.py
-    call = f'check_parameters("{notebook_path.parent.name}/{notebook_path.stem}", globals())'
-    assert call in source(following), f"the cell after the parameters does not call {call}"
+    # what it holds (the generated call, nothing written out) and that the declarations
+    # (data/notebooks/<paper>.toml) name every parameter: tests/test_declared_parameters.py
 
 
 #: Longest code cell a notebook may have: about a screen. Longer code is a study or a
