@@ -23,8 +23,11 @@ NOTEBOOKS := $(shell find notebooks -name '*.ipynb' -not -path '*/.*' | sort)
 # Keep the kernel and Jupyter quiet and local (the kernel keeps its inline figure backend).
 export PYDEVD_DISABLE_FILE_VALIDATION := 1
 export JUPYTER_PLATFORM_DIRS := 1
+# Python writes the bytecode of what it imports, once (the lock is installed without it:
+# the test run's processes compile only the modules they use; environment.md, step 3).
+unexport PYTHONDONTWRITEBYTECODE
 
-.PHONY: help venv book test test-checks lint unit-and-nbval book-strict browser lab-check \
+.PHONY: help venv book test test-checks lint unit-and-nbval book-strict browser lab-check numba-cache \
         scorecards-committed notebooks lab durations bench lock clean
 
 help:
@@ -35,7 +38,7 @@ $(STAMP): $(LOCK) pyproject.toml
 	    f"Python 3.11 is required, {sys.version.split()[0]} found (set PYTHON=...)"'
 	test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
 	$(BIN)/python -m pip install --quiet --disable-pip-version-check pip==$(PIP_VERSION)
-	$(BIN)/python -m pip install --quiet --no-deps --requirement $(LOCK)
+	$(BIN)/python -m pip install --quiet --no-deps --no-compile --requirement $(LOCK)
 	$(BIN)/python -m pip install --quiet --no-deps --no-build-isolation --editable .
 	$(BIN)/python -m pip check
 	touch $@
@@ -56,6 +59,13 @@ test: lint
 	$(MAKE) --no-print-directory scorecards-committed
 
 test-checks: browser lab-check unit-and-nbval
+
+# Every numba kernel compiled once, by one process, before the many processes of pytest and
+# the JupyterLab check start (on a fresh clone each of them would compile what it meets
+# first: the two slowest kernels three or four times over). Beside the book build.
+unit-and-nbval lab-check: numba-cache
+numba-cache: $(STAMP)
+	$(BIN)/python tools/compile_kernels.py
 
 lint: $(STAMP)
 	$(BIN)/ruff check .
