@@ -33,10 +33,15 @@ def stefanow2025_steady_state() -> None:
     from chassis_lib.vehicles.offroad_truck import (
         locked_state,
         optimal_torque_bias,
+        steady_state,
         steady_state_map,
     )
 
     sand = load_soil("sand")
+    # one point at a time (its own entry points; a load ratio the map below does not share,
+    # so that its group state is not taken from the map's)
+    for bias in (0.0, 0.3, 1.0):
+        steady_state(sand, mu_d=0.1, torque_bias=bias, load_ratio=0.4, drawbar_pull=10_000.0)
     steady_state_map(
         {"soil": [sand], "load_ratio": [0.5], "mu_d": [0.0, 0.1], "torque_bias": [0.0, 0.3, 1.0]},
         outputs=["tractive_efficiency", "mode"],
@@ -57,7 +62,8 @@ def stefanow2025_time_loop() -> None:
 
 
 def tum2016_two_track() -> None:
-    """The two-track vehicle's time loop with every loss model, on a rough road."""
+    """The two-track vehicle's time loop with every loss model, on a rough road (one array
+    type per argument whatever the drive: chassis_lib.vehicles.two_track._run)."""
     from chassis_lib.road import iso8608_profile, load_cycle
     from chassis_lib.vehicles.two_track import load_vehicle, simulate
 
