@@ -465,3 +465,19 @@ def test_free_rolling_kinematics_and_unsupported_radii(tmp_path) -> None:
     path.write_text(re.sub(r"(?m)^VERTICAL_STIFFNESS.*$", "", text))
     with pytest.raises(TirFormatError, match=r"\[VERTICAL\] VERTICAL_STIFFNESS"):
         tyre_radii(load_tyre(path), 6000.0)
+
+
+def test_read_only_and_broadcast_inputs_share_one_compiled_kernel() -> None:
+    """Read-only, broadcast and list inputs reach the batch kernels as one array type, so
+    numba compiles each of them once (tools/compile_kernels.py), without the warning numpy
+    gives for writing to a broadcast view."""
+    from chassis_lib.tire import mf_kernel
+
+    tyre = load_tyre("MagicFormula61_Parameters")
+    frozen = np.full(3, 4000.0)
+    frozen.flags.writeable = False
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        for load in (frozen, [4000.0, 5000.0, 6000.0], 4000.0):
+            magic_formula(tyre, load, np.zeros(3), np.broadcast_to(0.01, (3,)))
+    assert len(mf_kernel.steady_state_batch.signatures) == 1

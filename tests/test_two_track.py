@@ -363,3 +363,20 @@ def test_the_ledger_residual_is_the_road_input_and_shrinks_with_the_step() -> No
     assert at_1ms < 1e-4
     assert abs(residual(rough, 2.5e-4)) < max(0.5 * at_1ms, 1e-6)
     assert abs(residual(finer, 1e-3)) > 0.1 * at_1ms  # not the 5 cm grid
+
+
+def test_read_only_and_writable_inputs_share_one_compiled_loop() -> None:
+    """A drive cycle's speeds are a read-only array, a manoeuvre's are the caller's (here
+    writable): the loop gets both as the same array type, so numba compiles it once (a
+    second signature would cost every new process ~40 CPU s; tools/compile_kernels.py)."""
+    from chassis_lib.vehicles import _two_track_kernel as kernel
+
+    time = np.arange(0.0, 21.0)
+    speed = np.clip(np.minimum(time, 20.0 - time), 0.0, 5.0)
+    cycle = DriveCycle(
+        "short", time, speed, np.zeros_like(time), ["a"] * time.size, ("a",),
+        road_type_of_phase={"a": "urban"},
+    )  # fmt: skip
+    simulate(VEHICLE, cycle, None, record_interval=1.0, progress=False)
+    _straight(5.0, 1.0)
+    assert len(kernel.run.signatures) == 1

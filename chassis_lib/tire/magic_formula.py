@@ -425,9 +425,9 @@ def operating_points(
     except ValueError:
         shapes = {name[k]: np.shape(v) for k, v in inputs.items()}
         raise ParameterError("input shapes", shapes, "shapes that broadcast together") from None
-    # C-contiguous and writable copies where needed: numba compiles the kernels anew for
-    # each array type it meets, and a read-only input would be one (up to 2**6 of them)
-    flat = [np.require(a, dtype=float, requirements=["C", "W"]).ravel() for a in arrays]
+    # C-contiguous, writable copies: numba compiles the kernels anew for each array type it
+    # meets, and a read-only input would be one (up to 2**6 of them)
+    flat = [np.array(a, dtype=float, order="C").ravel() for a in arrays]
     return OperatingPoints(arrays[0].shape, *flat)
 
 

@@ -209,7 +209,7 @@ def simulate_transient_slip(
     u0 = require_real("initial_deflection[0]", initial_deflection[0], unit="m")
     v0 = require_real("initial_deflection[1]", initial_deflection[1], unit="m")
     return _simulate(
-        np.require(t, dtype=float, requirements=["C", "W"]),  # one array type: one compile
+        np.array(t, dtype=float, order="C"),  # one array type (a C copy): one compile
         arrays["speed"],
         arrays["longitudinal_slip_velocity"],
         arrays["lateral_slip_velocity"],

@@ -903,12 +903,11 @@ def _run(vehicle: TwoTrackVehicle, *, time_in: np.ndarray, v_ref: np.ndarray,
         K._kinetic(pk.scalars, pk.wheels, b, ws, mm),
         K._potential(pk.scalars, pk.wheels, b, ws, zr0),
     )
-    # C-contiguous and writable, whatever the caller gave: numba types a read-only array
+    # C-contiguous, writable copies, whatever the caller gave: numba types a read-only array
     # apart, and each array type would compile the whole loop again (~40 CPU s); the yaw-rate
     # path of a cycle is read-only, a straight drive's zeros are not
     left, right, *inputs = (
-        np.require(x, dtype=float, requirements=["C", "W"])
-        for x in (left, right, v_ref, a_ref, lat_ref)
+        np.array(x, dtype=float, order="C") for x in (left, right, v_ref, a_ref, lat_ref)
     )
     outcome = [K.STATUS_OK, 0]
 
