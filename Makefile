@@ -127,15 +127,15 @@ lab: $(STAMP)
 bench: $(STAMP)
 	@for script in benchmarks/bench_*.py; do $(BIN)/python "$$script"; done
 
+# The lock leaves out jsonschema's optional IRI-format checker (rfc3987-syntax, pulled in
+# by jupyter-events' extra, and its lark): it builds ~50 parsers whenever jsonschema is
+# imported, 1.7 s in every papermill, nbval, Jupyter and jupyter-book process. Nothing here
+# validates IRIs; without it jsonschema skips that format (environment.md, "How it is pinned").
 lock:
 	rm -rf .lock-venv
 	$(PYTHON) -m venv .lock-venv
 	.lock-venv/bin/python -m pip install --quiet pip==$(PIP_VERSION)
 	.lock-venv/bin/python -m pip install --quiet setuptools wheel --editable ".[book,test,bench]"
-	# jsonschema's optional IRI-format checker (pulled in by jupyter-events' extra) builds
-	# ~50 parsers when jsonschema is imported: 1.7 s in every papermill, nbval, Jupyter and
-	# jupyter-book process. Nothing here validates IRIs; without it jsonschema skips that
-	# format. Left out of the lock (environment.md, "How it is pinned").
 	.lock-venv/bin/python -m pip uninstall --quiet --yes rfc3987-syntax lark
 	{ echo "# Exact versions of every package in .venv (Python 3.11). Made by 'make lock'; see environment.md."; \
 	  echo "# pip itself is pinned in the Makefile (PIP_VERSION)."; \
