@@ -904,8 +904,9 @@ def _run(vehicle: TwoTrackVehicle, *, time_in: np.ndarray, v_ref: np.ndarray,
         K._potential(pk.scalars, pk.wheels, b, ws, zr0),
     )
     # C-contiguous, writable copies, whatever the caller gave: numba types a read-only array
-    # apart, and each array type would compile the whole loop again (~40 CPU s); the yaw-rate
-    # path of a cycle is read-only, a straight drive's zeros are not
+    # apart, and each array type would compile the whole loop again (~40 CPU s): a drive
+    # cycle's speeds are read-only (DriveCycle freezes its arrays), a manoeuvre's are the
+    # caller's
     left, right, *inputs = (
         np.array(x, dtype=float, order="C") for x in (left, right, v_ref, a_ref, lat_ref)
     )
