@@ -71,6 +71,9 @@ lint: $(STAMP)
 	$(BIN)/ruff check .
 	$(BIN)/ruff format --check .
 
+# One pytest worker more than there are cores: the tests that wait (on a browser, a kernel,
+# a subprocess, a dask cluster) leave a core idle otherwise.
+PYTEST_WORKERS ?= $(shell echo $$(( $$(nproc) + 1 )))
 # pytest collects tests/ and notebooks/ (pyproject.toml); nbval re-executes every
 # notebook and compares its outputs with the committed ones. The tests run on every core
 # (pytest-xdist), each notebook on one worker, longest first (conftest.py).
@@ -78,7 +81,7 @@ lint: $(STAMP)
 # machine's speed, and the stored outputs must not (chassis_lib.progress).
 unit-and-nbval notebooks durations: export CHASSIS_PROGRESS = 0
 unit-and-nbval: $(STAMP)
-	$(BIN)/python -m pytest -n auto --dist loadgroup
+	$(BIN)/python -m pytest -n $(PYTEST_WORKERS) --dist loadgroup
 
 # Record how long each notebook and test module takes (the order conftest.py runs them in).
 durations: $(STAMP)
