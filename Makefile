@@ -85,7 +85,7 @@ unit-and-nbval: $(STAMP)
 
 # Record how long each notebook and test module takes (the order conftest.py runs them in).
 durations: $(STAMP)
-	$(BIN)/python -m pytest -n auto --dist loadgroup --record-durations
+	$(BIN)/python -m pytest -n $(PYTEST_WORKERS) --dist loadgroup --record-durations
 
 # nbval re-ran the notebooks, which rewrote their scorecard files: they must be unchanged.
 scorecards-committed:

@@ -1,4 +1,5 @@
-"""Test distribution over the cores (pytest-xdist, ``make test`` runs ``-n auto``).
+"""Test distribution over the cores (pytest-xdist; ``make test`` runs a worker more than
+there are cores).
 
 nbval executes a notebook's cells in order on one kernel, so all the cells of one
 notebook must run on the same worker: each notebook is one ``xdist_group``. A test
