@@ -156,3 +156,18 @@ def test_bad_input_is_rejected(kwargs, match) -> None:
     }
     with pytest.raises(ParameterError, match=match):
         simulate_transient_slip(**args)
+
+
+def test_scalar_and_array_inputs_share_one_compiled_kernel() -> None:
+    """Scalars (broadcast copies) and arrays (read-only views of numpy's broadcast_to)
+    reach the kernel as one array type, so numba compiles it once."""
+    from chassis_lib.tire import transient
+
+    time = np.linspace(0.0, 1.0, 11)
+    strided = np.linspace(0.0, 2.0, 21)[::2]  # a non-contiguous time axis
+    for t, speed in ((time, 10.0), (strided, np.full(11, 10.0))):
+        transient.simulate_transient_slip(
+            t, speed=speed, longitudinal_slip_velocity=0.1, lateral_slip_velocity=0.0,
+            sigma_kappa=0.3, sigma_alpha=0.5, slip_stiffness=1e5, cornering_stiffness=-8e4,
+        )  # fmt: skip
+    assert len(transient._simulate.signatures) == 1

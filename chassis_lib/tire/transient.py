@@ -196,7 +196,8 @@ def simulate_transient_slip(
     for name, value in named.items():
         array = require_finite_array(name, value)
         try:
-            arrays[name] = np.ascontiguousarray(np.broadcast_to(array, t.shape), dtype=float)
+            # a C copy: broadcast_to gives a read-only view, which numba would compile apart
+            arrays[name] = np.array(np.broadcast_to(array, t.shape), dtype=float, order="C")
         except ValueError:
             raise ParameterError(name, value, f"a scalar or an array of shape {t.shape}") from None
     for name in ("sigma_kappa", "sigma_alpha"):
